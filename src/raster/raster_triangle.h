@@ -8,6 +8,10 @@
 
 namespace valgus::raster {
 
+// Sub-pixel precision of the rasterizer: vertices snap to 1/256 pixel.
+inline constexpr int kSubpixelBits = 8;
+inline constexpr int kSubpixel = 1 << kSubpixelBits;
+
 // A vertex after projection: snapped 24.8 window coordinates, depth and
 // 1/w, valid when outcode is 0 (in front of the camera, inside the guard
 // band); triangles with a vertex outside go through clipping instead.
@@ -51,6 +55,36 @@ inline std::int64_t fill_rule_bias(std::int64_t ax, std::int64_t ay, std::int64_
   const std::int64_t dx = bx - ax, dy = by - ay;
   const bool top_left = dy > 0 || (dy == 0 && dx < 0);
   return top_left ? 0 : -1;
+}
+
+// Whether any pixel centre (i + 1/2, j + 1/2) with x0 <= i <= x1 and
+// y0 <= j <= y1 belongs to the triangle a, b, c given in raster order
+// (positive area): the rasterizer's edge tests with the fill rule, for a
+// triangle at most a few pixels across, whose edge functions relative to
+// its own vertices then fit in 32 bits (|E| < 2^31 while it spans less than
+// 128 pixels).
+inline bool covers_any_centre(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, int x0, int y0,
+                              int x1, int y1) {
+  const ScreenVertex* v[3] = {&a, &b, &c};
+  const std::int32_t ox = x0 * kSubpixel + kSubpixel / 2, oy = y0 * kSubpixel + kSubpixel / 2;
+  std::int32_t e[3], sx[3], sy[3];
+  for (int k = 0; k < 3; ++k) {
+    const ScreenVertex& p = *v[(k + 1) % 3];
+    const ScreenVertex& q = *v[(k + 2) % 3];
+    const std::int32_t dx = q.x - p.x, dy = q.y - p.y;
+    e[k] = dy * (ox - p.x) - dx * (oy - p.y) + ((dy > 0 || (dy == 0 && dx < 0)) ? 0 : -1);
+    sx[k] = dy * kSubpixel;
+    sy[k] = -dx * kSubpixel;
+  }
+  for (int y = y0; y <= y1; ++y) {
+    std::int32_t w0 = e[0], w1 = e[1], w2 = e[2];
+    for (int x = x0; x <= x1; ++x) {
+      if ((w0 | w1 | w2) >= 0) return true;
+      w0 += sx[0], w1 += sx[1], w2 += sx[2];
+    }
+    e[0] += sy[0], e[1] += sy[1], e[2] += sy[2];
+  }
+  return false;
 }
 
 }  // namespace valgus::raster

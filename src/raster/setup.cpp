@@ -29,6 +29,14 @@ bool emit(const Frame& f, const TileGrid& grid, SetupChunk& chunk, const Triangl
   if (back && !src.double_sided) return false;
   const PixelBox box = pixel_box(v0, v1, v2, f.width, f.height);
   if (box.empty()) return false;  // covers no pixel centre
+  // A triangle less than 2 pixels across (most sub-pixel triangles) is
+  // tested against its at most 2 x 2 pixel centres here, so that one covering none
+  // never reaches a bin: cheaper than re-reading it in a tile's rasterizer.
+  constexpr std::int32_t small = 2 * kSubpixel;
+  if (std::max({v0.x, v1.x, v2.x}) - std::min({v0.x, v1.x, v2.x}) < small &&
+      std::max({v0.y, v1.y, v2.y}) - std::min({v0.y, v1.y, v2.y}) < small &&
+      !covers_any_centre(v0, back ? v2 : v1, back ? v1 : v2, box.min_x, box.min_y, box.max_x, box.max_y))
+    return false;
   if (bary) {
     // Stored in raster order: a back face swaps vertices 1 and 2.
     ref = kClippedBit | static_cast<std::uint32_t>(chunk.clipped.size());

@@ -22,10 +22,6 @@ inline glm::mat4 projection_matrix(const Camera& c, int width, int height) {
   return glm::perspective(glm::radians(c.fov_y_deg), float(width) / float(height), c.near, c.far);
 }
 
-// Sub-pixel precision of the rasterizer: vertices snap to 1/256 pixel.
-inline constexpr int kSubpixelBits = 8;
-inline constexpr int kSubpixel = 1 << kSubpixelBits;
-
 // NDC -> window coordinates in pixels (y down, row 0 at the top); depth maps
 // [-1, 1] to [0, 1] as glDepthRange(0, 1) does.
 inline glm::vec3 ndc_to_window(const glm::vec3& ndc, int width, int height) {

@@ -123,21 +123,23 @@ TEST(RasterFillRule, FanIsWatertight) {
   EXPECT_GT(inside, 1000);  // pi * 20^2 ~ 1250 pixels
 }
 
-TEST(RasterFillRule, GridIsWatertight) {
-  // A 6 x 6 grid of quads split into triangles, vertices jittered, some edges
-  // running exactly through pixel centres (the unjittered ones).
-  const int size = 40, cells = 6;
+// A grid of cells x cells quads of side `pitch` pixels from (origin,
+// origin), each split into two triangles, inner vertices jittered by up to
+// `jitter` / 256 pixel except every third one, which stays on the grid, so
+// that some edges run exactly through pixel centres when the grid lines do.
+// Every pixel centre strictly inside the grid must be drawn exactly once,
+// every one outside never.
+void expect_grid_watertight(int size, int cells, double origin, double pitch, int jitter, unsigned seed) {
   Scene s = pixel_scene(size);
-  std::mt19937 rng(7);
-  std::uniform_int_distribution<int> jitter(-300, 300);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> offset(-jitter, jitter);
   std::vector<glm::vec3> p;
-  std::vector<glm::dvec2> corners;
   for (int j = 0; j <= cells; ++j)
     for (int i = 0; i <= cells; ++i) {
       const bool border = i == 0 || j == 0 || i == cells || j == cells;
-      const bool on_centres = (i + j) % 3 == 0;
-      const double X = 4.5 + 5 * i + (border || on_centres ? 0 : jitter(rng) / 256.0);
-      const double Y = 4.5 + 5 * j + (border || on_centres ? 0 : jitter(rng) / 256.0);
+      const bool on_grid = (i + j) % 3 == 0;
+      const double X = origin + pitch * i + (border || on_grid ? 0 : offset(rng) / 256.0);
+      const double Y = origin + pitch * j + (border || on_grid ? 0 : offset(rng) / 256.0);
       p.push_back(at_pixel(s, X, Y));
     }
   std::vector<glm::uvec3> tris;
@@ -148,7 +150,7 @@ TEST(RasterFillRule, GridIsWatertight) {
       tris.push_back({idx(i, j + 1), idx(i + 1, j), idx(i, j)});
     }
   const std::vector<int> count = coverage_counts(size, p, tris);
-  const double lo = 4.5, hi = 4.5 + 5 * cells;
+  const double lo = origin, hi = origin + pitch * cells;
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       const int c = count[y * size + x];
@@ -157,6 +159,19 @@ TEST(RasterFillRule, GridIsWatertight) {
       if (cx > lo && cx < hi && cy > lo && cy < hi) EXPECT_EQ(c, 1) << x << "," << y;
       if (cx < lo || cx > hi || cy < lo || cy > hi) EXPECT_EQ(c, 0) << x << "," << y;
     }
+}
+
+TEST(RasterFillRule, GridIsWatertight) {
+  // 5-pixel cells on pixel centres, vertices jittered by up to 1.2 pixels.
+  expect_grid_watertight(40, 6, 4.5, 5, 300, 7);
+}
+
+TEST(RasterFillRule, SubPixelGridIsWatertight) {
+  // Cells of 0.75 pixel, vertices jittered by up to 0.3 pixel: triangles
+  // smaller than a pixel, most covering one pixel centre or none (setup
+  // tests those against their few centres before binning). The grid starts
+  // on a pixel centre and every fourth line runs through centres again.
+  expect_grid_watertight(32, 32, 3.5, 0.75, 77, 11);
 }
 
 }  // namespace
