@@ -27,8 +27,11 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Renders into `target`, resized to the scene's width x height.
+  // Renders into `target`, resized to the scene's width x height: linear
+  // float RGB, or straight to 8-bit sRGB codes (the same image encoded, at
+  // a quarter of the memory).
   void render(const Scene& scene, Image& target, RenderStats* stats = nullptr);
+  void render(const Scene& scene, SrgbImage& target, RenderStats* stats = nullptr);
 
  private:
   struct Impl;

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace valgus::app {
@@ -38,16 +39,12 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-void run(const RenderArgs& args) {
-  Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
-  if (args.width) scene.width = args.width;
-  if (args.height) scene.height = args.height;
-  const std::string output =
-      args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
-
+// Renders args.repeat frames into `image` and writes the last one; returns
+// each frame's time in ms.
+template <typename Target>
+std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
+                                  RenderStats& stats) {
   Renderer renderer({args.threads});
-  Image image;
-  RenderStats stats;
   std::vector<double> ms;
   for (int i = 0; i < args.repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
@@ -55,7 +52,32 @@ void run(const RenderArgs& args) {
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
-  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+  if constexpr (std::is_same_v<Target, Image>)
+    write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+  else
+    write_image(output, image);
+  return ms;
+}
+
+void run(const RenderArgs& args) {
+  const std::string output =
+      args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
+  // A bad extension is reported before any work; PNG and PPM hold 8-bit
+  // sRGB, so the renderer writes those codes directly.
+  const bool linear = image_format(output) == ImageFormat::exr;
+  Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+  if (args.width) scene.width = args.width;
+  if (args.height) scene.height = args.height;
+
+  RenderStats stats;
+  std::vector<double> ms;
+  if (linear) {
+    Image image;
+    ms = render_frames(args, scene, output, image, stats);
+  } else {
+    SrgbImage image;
+    ms = render_frames(args, scene, output, image, stats);
+  }
 
   if (args.stats_json) {
     std::vector<double> sorted = ms;

@@ -6,8 +6,8 @@
 
 namespace valgus {
 
-void write_png(const std::string& path, const Image& image);
-void write_ppm(const std::string& path, const Image& image);
+void write_png(const std::string& path, const SrgbImage& image);
+void write_ppm(const std::string& path, const SrgbImage& image);
 void write_exr(const std::string& path, const Image& image, ExrPrecision precision);
 
 }  // namespace valgus

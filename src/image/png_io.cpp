@@ -31,12 +31,11 @@ void on_png_warning(png_structp, png_const_charp) {}
 
 }  // namespace
 
-void write_png(const std::string& path, const Image& image) {
-  std::vector<std::uint8_t> rgb(static_cast<size_t>(image.width) * image.height * 3);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = srgb_encode_8bit(image.pixels[i][c]);
+void write_png(const std::string& path, const SrgbImage& image) {
+  // libpng takes row pointers to non-const bytes but only reads them.
   std::vector<png_bytep> rows(image.height);
-  for (int y = 0; y < image.height; ++y) rows[y] = rgb.data() + static_cast<size_t>(y) * image.width * 3;
+  for (int y = 0; y < image.height; ++y)
+    rows[y] = const_cast<png_bytep>(image.rgb.data()) + static_cast<size_t>(y) * image.width * 3;
 
   File file{std::fopen(path.c_str(), "wb")};
   if (!file.f) throw Error(path + ": cannot open for writing");

@@ -1,9 +1,13 @@
 // IEC 61966-2-1 sRGB transfer function, exactly as the standard states it:
 // a linear segment below 0.0031308 (encoded 0.04045) and a 2.4 power above.
+#include "image/srgb_code.h"
+
 #include <valgus/image.h>
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 namespace valgus {
 
@@ -17,10 +21,39 @@ float srgb_decode(float encoded) {
   return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-std::uint8_t srgb_encode_8bit(float linear) {
-  // NaN would survive clamp's comparisons; treat it as black.
-  if (!(linear == linear)) return 0;
-  return static_cast<std::uint8_t>(std::floor(srgb_encode(linear) * 255.0f + 0.5f));
+SrgbCodeTable::SrgbCodeTable() {
+  threshold_[0] = 0.0f;
+  for (int k = 1; k <= 255; ++k) {
+    // Linear value whose encoding is exactly (k - 1/2) / 255, in double
+    // (the segments meet between codes 10 and 11, far from any step).
+    const double e = (k - 0.5) / 255.0;
+    const double t = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+    float f = static_cast<float>(t);
+    if (double(f) < t) f = std::nextafter(f, 2.0f);
+    threshold_[k] = f;
+  }
+  threshold_[256] = std::numeric_limits<float>::infinity();
+  int code = 0;
+  for (std::uint32_t i = 0; i < std::size(start_); ++i) {
+    const float first = std::bit_cast<float>(i << kShift);
+    while (first >= threshold_[code + 1]) ++code;
+    start_[i] = code;
+  }
+}
+
+const SrgbCodeTable& srgb_code_table() {
+  static const SrgbCodeTable table;
+  return table;
+}
+
+std::uint8_t srgb_encode_8bit(float linear) { return srgb_code_table()(linear); }
+
+SrgbImage to_srgb(const Image& image) {
+  SrgbImage out(image.width, image.height);
+  const SrgbCodeTable& code = srgb_code_table();
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    for (int c = 0; c < 3; ++c) out.rgb[3 * i + c] = code(image.pixels[i][c]);
+  return out;
 }
 
 }  // namespace valgus

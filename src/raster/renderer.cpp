@@ -79,7 +79,8 @@ struct Renderer::Impl {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t c) { setup_chunk(frame, grid, chunks[c]); });
   }
 
-  void raster_stage(const TileGrid& grid, Image& target) {
+  template <typename Target>
+  void raster_stage(const TileGrid& grid, Target& target) {
     tbb::parallel_for(0, grid.count(), [&](int tile) {
       std::unique_ptr<TileBuffers>& buffers = tile_buffers.local();
       if (!buffers) buffers = std::make_unique<TileBuffers>();
@@ -88,29 +89,35 @@ struct Renderer::Impl {
       resolve_tile(frame, *buffers, rect, target);
     });
   }
+
+  template <typename Target>
+  void render(const Scene& scene, Target& target, RenderStats* stats);
 };
 
 Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
-void Renderer::render(const Scene& scene, Image& target, RenderStats* stats) {
-  if (target.width != scene.width || target.height != scene.height) target = Image(scene.width, scene.height);
-  Impl& s = *impl_;
+template <typename Target>
+void Renderer::Impl::render(const Scene& scene, Target& target, RenderStats* stats) {
+  if (target.width != scene.width || target.height != scene.height) target = Target(scene.width, scene.height);
   const TileGrid grid = TileGrid::of(scene.width, scene.height);
-  s.arena.execute([&] {
-    s.vertex_stage(scene);
-    s.setup_stage(grid);
-    s.raster_stage(grid, target);
+  arena.execute([&] {
+    vertex_stage(scene);
+    setup_stage(grid);
+    raster_stage(grid, target);
   });
   if (stats) {
     *stats = {};
-    stats->triangles_in = s.frame.triangle_count;
-    for (const SetupChunk& c : s.chunks) {
+    stats->triangles_in = frame.triangle_count;
+    for (const SetupChunk& c : chunks) {
       stats->triangles_culled += c.culled;
       stats->triangles_raster += c.binned;
     }
   }
 }
+
+void Renderer::render(const Scene& scene, Image& target, RenderStats* stats) { impl_->render(scene, target, stats); }
+void Renderer::render(const Scene& scene, SrgbImage& target, RenderStats* stats) { impl_->render(scene, target, stats); }
 
 Image render(const Scene& scene, const RenderOptions& options) {
   Renderer renderer(options);

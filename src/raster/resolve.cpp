@@ -6,6 +6,7 @@
 // Phong pixels are interpolated here and lit in SIMD batches.
 #include "raster/resolve.h"
 
+#include "raster/srgb_rows.h"
 #include "shading/batch.h"
 
 namespace valgus::raster {
@@ -31,42 +32,78 @@ inline T interpolate(const std::vector<T>& values, const std::uint32_t (&v)[3], 
   return b.x * values[v[0]] + b.y * values[v[1]] + b.z * values[v[2]];
 }
 
-void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Image& image) {
+// Where shaded pixels go: the float image as they are, or the 8-bit image
+// as sRGB codes (the background encoded once).
+class FloatPixels {
+ public:
+  FloatPixels(Image& image, const glm::vec3& background) : image_(image), background_(background) {}
+  void put(int x, int y, const glm::vec3& c) { image_.at(x, y) = c; }
+  void put_background(int x, int y) { image_.at(x, y) = background_; }
+
+ private:
+  Image& image_;
+  glm::vec3 background_;
+};
+
+// Collects the tile's colours in its float buffer, then encodes them row by
+// row, SIMD-wide, into the 8-bit image.
+class SrgbPixels {
+ public:
+  SrgbPixels(SrgbImage& image, TileBuffers& buf, const TileRect& rect, const glm::vec3& background)
+      : image_(image), color_(buf.color), rect_(rect), background_(background) {}
+  void put(int x, int y, const glm::vec3& c) {
+    float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+    p[0] = c.x, p[1] = c.y, p[2] = c.z;
+  }
+  void put_background(int x, int y) { put(x, y, background_); }
+  void finish() {
+    for (int y = rect_.y0; y < rect_.y1; ++y)
+      encode_srgb(color_ + 3 * (y - rect_.y0) * kTileSize, 3 * static_cast<std::size_t>(rect_.width()),
+                  image_.rgb.data() + 3 * (static_cast<std::size_t>(y) * image_.width + rect_.x0));
+  }
+
+ private:
+  SrgbImage& image_;
+  float* color_;
+  TileRect rect_;
+  glm::vec3 background_;
+};
+
+template <typename Pixels>
+void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
   if (points.count == 0) return;
   const MaterialFrame& m = frame.materials[points.material];
   shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points.batch(points.count));
   for (int i = 0; i < points.count; ++i) {
     const int local = points.pixel[i];
-    image.at(rect.x0 + local % kTileSize, rect.y0 + local / kTileSize) = {points.r[i], points.g[i], points.b[i]};
+    out.put(rect.x0 + local % kTileSize, rect.y0 + local / kTileSize, {points.r[i], points.g[i], points.b[i]});
   }
   points.count = 0;
 }
 
-}  // namespace
-
-void resolve_tile(const Frame& frame, TileBuffers& buf, const TileRect& rect, Image& image) {
+template <typename Pixels>
+void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels& out) {
   PhongPoints& phong = buf.phong;
   phong.count = 0;
   for (int y = rect.y0; y < rect.y1; ++y) {
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
-    glm::vec3* out = &image.at(0, y);
     for (int x = rect.x0; x < rect.x1; ++x) {
       if (ids[x] == TileBuffers::kEmpty) {
-        out[x] = frame.background;
+        out.put_background(x, y);
         continue;
       }
       const TileEntry& entry = buf.entries[ids[x]];
       if (entry.shading == ShadingMode::flat) {
-        out[x] = entry.flat_color;
+        out.put(x, y, entry.flat_color);
         continue;
       }
       const glm::vec3 b = barycentrics(entry, x - rect.x0, y - rect.y0);
       if (entry.shading == ShadingMode::gouraud) {
-        out[x] = interpolate(entry.back_face ? frame.color_back : frame.color_front, entry.vertex, b);
+        out.put(x, y, interpolate(entry.back_face ? frame.color_back : frame.color_front, entry.vertex, b));
         continue;
       }
       if (entry.material != phong.material) {
-        flush(frame, phong, rect, image);
+        flush(frame, phong, rect, out);
         phong.material = entry.material;
       }
       const glm::vec3 p = interpolate(frame.world_position, entry.vertex, b);
@@ -77,7 +114,20 @@ void resolve_tile(const Frame& frame, TileBuffers& buf, const TileRect& rect, Im
       phong.pixel[i] = static_cast<std::uint16_t>((y - rect.y0) * kTileSize + (x - rect.x0));
     }
   }
-  flush(frame, phong, rect, image);
+  flush(frame, phong, rect, out);
+}
+
+}  // namespace
+
+void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image) {
+  FloatPixels out(image, frame.background);
+  resolve(frame, buffers, rect, out);
+}
+
+void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, SrgbImage& image) {
+  SrgbPixels out(image, buffers, rect, frame.background);
+  resolve(frame, buffers, rect, out);
+  out.finish();
 }
 
 }  // namespace valgus::raster

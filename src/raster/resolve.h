@@ -7,7 +7,9 @@
 namespace valgus::raster {
 
 // Writes the tile's pixels into the image: background where nothing is
-// visible, else the visible triangle shaded in its object's mode.
+// visible, else the visible triangle shaded in its object's mode; into an
+// SrgbImage as 8-bit sRGB codes.
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image);
+void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, SrgbImage& image);
 
 }  // namespace valgus::raster

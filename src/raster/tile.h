@@ -58,6 +58,7 @@ struct TileBuffers {
   std::uint32_t id[kTileSize * kTileSize];  // index into entries
   std::vector<TileEntry> entries;
   PhongPoints phong;
+  float color[kTileSize * kTileSize * 3];  // shaded linear RGB, for 8-bit output
 };
 
 // Resolves visibility of the tile from every chunk's bin, in chunk order.

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 namespace valgus {
 namespace {
@@ -49,7 +50,7 @@ bool is_model_file(const std::string& path) {
 }
 
 Scene load_model_scene(const std::string& path) {
-  const MeshFile file = read_mesh_file(path);
+  MeshFile file = read_mesh_file(path);
   Scene scene;
   scene.width = 800;
   scene.height = 600;
@@ -73,7 +74,7 @@ Scene load_model_scene(const std::string& path) {
     placement.fallback = add_default_material(scene);
   }
   object.material = file_materials ? tm[0] : placement.fallback;
-  scene.meshes.push_back(scene_mesh(file, NormalWeighting::unit, file_materials ? &placement : nullptr, false));
+  scene.meshes.push_back(scene_mesh(std::move(file), NormalWeighting::unit, file_materials ? &placement : nullptr, false));
   scene.objects.push_back(object);
   return scene;
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 namespace valgus::scene_parts {
 namespace {
@@ -107,12 +108,6 @@ class ObjectParser {
     scene_.objects.push_back(object);
   }
 
- private:
-  struct LoadedFile {
-    MeshFile data;
-    std::optional<std::uint32_t> first_material;  // once its materials joined the scene
-  };
-
   std::uint32_t find_material(const json::Node& node) const {
     const std::string name = node.string();
     const auto it = materials_.find(name);
@@ -128,13 +123,35 @@ class ObjectParser {
     return *default_material_;
   }
 
-  std::uint32_t file_mesh(const json::Node& node, NormalWeighting weighting, bool object_has_material,
-                          bool mirrored) {
-    const fs::path path = base_dir_ / node.string();
+  // Counts, before parsing, how many objects name each mesh file, so that
+  // the last one to build a mesh from a file can take its arrays instead of
+  // copying them: a big mesh is then held once, not twice, while loading.
+  void count_file_uses(const std::vector<json::Node>& objects) {
+    for (const json::Node& node : objects) {
+      if (!node.is_object()) continue;
+      const std::optional<json::Node> mesh = node.member("mesh");
+      if (mesh && mesh->is_string()) ++uses_left_[file_key(base_dir_ / mesh->string())];
+    }
+  }
+
+ private:
+  struct LoadedFile {
+    MeshFile data;
+    std::optional<std::uint32_t> first_material;  // once its materials joined the scene
+  };
+
+  static std::string file_key(const fs::path& path) {
     std::error_code ec;
     fs::path canonical = fs::weakly_canonical(path, ec);
     if (ec) canonical = path.lexically_normal();
-    const std::string key = canonical.string();
+    return canonical.string();
+  }
+
+  std::uint32_t file_mesh(const json::Node& node, NormalWeighting weighting, bool object_has_material,
+                          bool mirrored) {
+    const fs::path path = base_dir_ / node.string();
+    const std::string key = file_key(path);
+    const bool last_use = --uses_left_[key] <= 0;
 
     auto it = files_.find(key);
     if (it == files_.end()) {
@@ -161,7 +178,10 @@ class ObjectParser {
       const auto& tm = file.data.mesh.triangle_material;
       if (std::find(tm.begin(), tm.end(), kNoFileMaterial) != tm.end()) placement.fallback = default_material();
     }
-    scene_.meshes.push_back(scene_mesh(file.data, weighting, file_materials ? &placement : nullptr, mirrored));
+    const MaterialPlacement* places = file_materials ? &placement : nullptr;
+    scene_.meshes.push_back(last_use ? scene_mesh(std::move(file.data), weighting, places, mirrored)
+                                     : scene_mesh(file.data, weighting, places, mirrored));
+    if (last_use) files_.erase(it);
     const auto index = static_cast<std::uint32_t>(scene_.meshes.size() - 1);
     meshes_.emplace(mesh_key, index);
     return index;
@@ -173,6 +193,7 @@ class ObjectParser {
   Scene& scene_;
   std::optional<std::uint32_t> default_material_;
   std::map<std::string, LoadedFile> files_;
+  std::map<std::string, int> uses_left_;
   std::map<std::tuple<std::string, int, bool, bool>, std::uint32_t> meshes_;
 };
 
@@ -182,7 +203,9 @@ void parse_objects(const json::Node& objects, const ObjectDefaults& defaults,
                    const std::map<std::string, std::uint32_t>& materials, const fs::path& base_dir,
                    Scene& scene) {
   ObjectParser parser(defaults, materials, base_dir, scene);
-  for (const json::Node& node : objects.elements()) parser.parse(node);
+  const std::vector<json::Node> elements = objects.elements();
+  parser.count_file_uses(elements);
+  for (const json::Node& node : elements) parser.parse(node);
 }
 
 }  // namespace valgus::scene_parts

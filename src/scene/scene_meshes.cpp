@@ -4,15 +4,14 @@
 
 namespace valgus {
 
-Mesh scene_mesh(const MeshFile& file, NormalWeighting weighting, const MaterialPlacement* placement,
-                bool mirrored) {
+Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacement* placement, bool mirrored) {
   Mesh mesh;
-  mesh.positions = file.mesh.positions;
-  mesh.triangles = file.mesh.triangles;
+  mesh.positions = std::move(file.mesh.positions);
+  mesh.triangles = std::move(file.mesh.triangles);
   if (file.mesh.normals.empty()) {
     compute_vertex_normals(mesh, weighting);
   } else {
-    mesh.normals = file.mesh.normals;
+    mesh.normals = std::move(file.mesh.normals);
   }
   if (mirrored) {
     for (glm::uvec3& t : mesh.triangles) std::swap(t[1], t[2]);

@@ -19,7 +19,8 @@ struct MaterialPlacement {
 // `mirrored`: the object's matrix has det < 0, which would turn its
 // counter-clockwise faces clockwise; the triangles are wound the other way
 // to compensate (normals, computed before, still point out of the surface).
-Mesh scene_mesh(const MeshFile& file, NormalWeighting weighting, const MaterialPlacement* placement,
+// Takes the file by value: pass it moved when no other object needs it.
+Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacement* placement,
                 bool mirrored);
 
 // Appends the default material (scene.h's Material defaults, named

@@ -443,6 +443,14 @@ TEST(AppRenderOutput, UnknownExtension) {
                  {1, "valgus: out/image.bmp: unknown image format '.bmp' (use .png, .ppm or .exr)", {}});
 }
 
+TEST(AppRenderOutput, UnknownExtensionIsReportedBeforeTheSceneIsRead) {
+  // The scene does not exist: the output's format is what gets reported, so
+  // no time is spent loading and rendering an image that cannot be written.
+  const fs::path dir = testing::temp_dir("render-out-first");
+  const auto r = run_render(dir, "missing.json -o image.tga");
+  expect_message(r, {1, "valgus: image.tga: unknown image format '.tga' (use .png, .ppm or .exr)", {}}, "format first");
+}
+
 TEST(AppRenderOutput, NoExtension) {
   expect_refused(good_scene_dir("noext"), "scene.json", "image", {1, "valgus: out/image: unknown image format", {}});
 }

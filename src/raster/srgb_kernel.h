@@ -1,0 +1,47 @@
+// The sRGB encoding kernel, written once with Highway and compiled once per
+// instruction set by the srgb_rows_*.cpp files (as vertex_kernel.h is);
+// VALGUS_SRGB_ENTRY names this copy's entry point. It is the exact table
+// lookup of image/srgb_code.h with gathers, N values at a time. (Computing
+// the curve with Exp and Log and falling back to the table near code
+// boundaries was tried and measured slower.)
+// No include guard: each including file compiles it for its own target.
+#include <hwy/highway.h>
+
+#include "image/srgb_code.h"
+#include "raster/srgb_rows.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace valgus::raster::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uint8_t* out) {
+  const hn::ScalableTag<float> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  const hn::Rebind<std::uint8_t, decltype(d)> d8;
+  const std::size_t N = hn::Lanes(d);
+  const auto zero = hn::Zero(d);
+  const auto below_one = hn::Set(d, 0x1.fffffep-1f);  // every value >= 1 has code 255
+  const auto one = hn::Set(di, 1);
+  std::size_t i = 0;
+  for (; i + N <= n; i += N) {
+    auto x = hn::LoadU(d, in + i);
+    x = hn::Min(hn::IfThenElse(hn::Gt(x, zero), x, zero), below_one);  // NaN and negatives to 0
+    const auto range = hn::ShiftRight<SrgbCodeTable::kShift>(hn::BitCast(di, x));
+    auto code = hn::GatherIndex(di, table.starts(), range);
+    const auto next = hn::GatherIndex(d, table.thresholds(), hn::Add(code, one));
+    code = hn::Add(code, hn::IfThenElseZero(hn::RebindMask(di, hn::Ge(x, next)), one));
+    hn::StoreU(hn::DemoteTo(d8, code), d8, out + i);
+  }
+  for (; i < n; ++i) out[i] = table(in[i]);
+}
+
+}  // namespace valgus::raster::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+namespace valgus::raster {
+
+void VALGUS_SRGB_ENTRY(const float* in, std::size_t n, std::uint8_t* out) {
+  HWY_NAMESPACE::Encode(srgb_code_table(), in, n, out);
+}
+
+}  // namespace valgus::raster

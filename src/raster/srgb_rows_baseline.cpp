@@ -1,0 +1,3 @@
+// The sRGB encoding kernel for one instruction set; CMake gives this file its flags.
+#define VALGUS_SRGB_ENTRY encode_srgb_baseline
+#include "raster/srgb_kernel.h"
