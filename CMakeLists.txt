@@ -26,11 +26,13 @@ file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/scene/*.cpp src/raster/*.cpp)
 add_library(valgus STATIC ${VALGUS_SOURCES})
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
-# blocks) once per instruction set; shading/simd_level.cpp picks one at run time.
+# blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.
 set(VALGUS_AVX2_FLAGS -mavx2 -mbmi2 -mfma -mf16c -mpclmul -maes)
-set_source_files_properties(src/shading/batch_avx2.cpp src/raster/vertex_block_avx2.cpp src/raster/srgb_rows_avx2.cpp PROPERTIES
+set_source_files_properties(src/shading/batch_avx2.cpp src/raster/vertex_block_avx2.cpp src/raster/srgb_rows_avx2.cpp
+  src/raster/setup_block_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS}")
-set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block_avx512.cpp src/raster/srgb_rows_avx512.cpp PROPERTIES
+set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block_avx512.cpp src/raster/srgb_rows_avx512.cpp
+  src/raster/setup_block_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
 target_include_directories(valgus PUBLIC include PRIVATE src)
 target_compile_options(valgus PRIVATE -Wall -Wextra)

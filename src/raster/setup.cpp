@@ -1,6 +1,7 @@
 #include "raster/setup.h"
 
 #include "raster/clip.h"
+#include "raster/setup_block.h"
 #include "raster/transform.h"
 
 #include <algorithm>
@@ -17,6 +18,14 @@ struct TriangleSource {
   std::uint32_t material;
   bool double_sided;
 };
+
+// Adds the bin entry `ref` to every tile the box touches.
+void bin(const TileGrid& grid, SetupChunk& chunk, const PixelBox& box, std::uint32_t ref) {
+  ++chunk.binned;
+  for (int ty = box.min_y / kTileSize; ty <= box.max_y / kTileSize; ++ty)
+    for (int tx = box.min_x / kTileSize; tx <= box.max_x / kTileSize; ++tx)
+      chunk.bins[ty * grid.tiles_x + tx].push_back(ref);
+}
 
 // Culls one projected triangle and bins it into the tiles its box touches
 // under the bin entry `ref`. Returns false if culled.
@@ -44,10 +53,7 @@ bool emit(const Frame& f, const TileGrid& grid, SetupChunk& chunk, const Triangl
                              {(*bary)[0], (*bary)[back ? 2 : 1], (*bary)[back ? 1 : 2]},
                              src.object_index, src.triangle, back});
   }
-  ++chunk.binned;
-  for (int ty = box.min_y / kTileSize; ty <= box.max_y / kTileSize; ++ty)
-    for (int tx = box.min_x / kTileSize; tx <= box.max_x / kTileSize; ++tx)
-      chunk.bins[ty * grid.tiles_x + tx].push_back(ref);
+  bin(grid, chunk, box, ref);
   return true;
 }
 
@@ -106,14 +112,16 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
     const bool per_triangle_material = !mesh.triangle_material.empty();
     TriangleSource src{&o, static_cast<std::uint32_t>(oi), 0, {}, o.material,
                        frame.materials[o.material].double_sided};
-    for (std::uint64_t local = begin; local < end; ++local) {
+    // The scalar path, for what the SIMD kernel leaves: per-triangle
+    // materials, clipping, very large triangles, a block's last few.
+    const auto one_triangle = [&](std::uint64_t local) {
       const glm::uvec3 tri = mesh.triangles[local];
       const ScreenVertex& v0 = screen[tri.x];
       const ScreenVertex& v1 = screen[tri.y];
       const ScreenVertex& v2 = screen[tri.z];
       if (v0.outcode & v1.outcode & v2.outcode) {  // wholly outside one plane
         ++chunk.culled;
-        continue;
+        return;
       }
       src.triangle = static_cast<std::uint32_t>(local);
       src.vertices = tri;
@@ -126,7 +134,33 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
                                  : emit(frame, grid, chunk, src, v0, v1, v2,
                                         static_cast<std::uint32_t>(o.triangle_base + local - chunk.first), nullptr);
       if (!kept) ++chunk.culled;
+    };
+    std::uint64_t local = begin;
+    if (!per_triangle_material) {
+      constexpr int kSlack = 16;  // the kernel's vector stores
+      std::uint32_t offset[kSetupBlock + kSlack];
+      std::int32_t min_x[kSetupBlock + kSlack], min_y[kSetupBlock + kSlack];
+      std::int32_t max_x[kSetupBlock + kSlack], max_y[kSetupBlock + kSlack];
+      SetupBlock block{nullptr, 0, screen, frame.width, frame.height, !src.double_sided,
+                       offset, min_x, min_y, max_x, max_y, 0, 0};
+      while (local < end) {
+        block.triangles = mesh.triangles.data() + local;
+        block.count = static_cast<int>(std::min<std::uint64_t>(kSetupBlock, end - local));
+        setup_block(block);
+        chunk.culled += static_cast<std::uint64_t>(block.processed - block.kept);
+        for (int k = 0; k < block.kept; ++k) {
+          const std::uint64_t t = local + offset[k];
+          if (min_x[k] == kScalarPath)
+            one_triangle(t);
+          else
+            bin(grid, chunk, {min_x[k], min_y[k], max_x[k], max_y[k]},
+                static_cast<std::uint32_t>(o.triangle_base + t - chunk.first));
+        }
+        for (std::uint64_t t = local + block.processed; t < local + block.count; ++t) one_triangle(t);
+        local += block.count;
+      }
     }
+    for (; local < end; ++local) one_triangle(local);
   }
 }
 

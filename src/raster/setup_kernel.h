@@ -1,0 +1,123 @@
+// The triangle-setup kernel, written once with Highway and compiled once per
+// instruction set by the setup_block_*.cpp files (as vertex_kernel.h is);
+// VALGUS_SETUP_ENTRY names this copy's entry point. It makes exactly the
+// scalar path's decisions (setup.cpp, raster_triangle.h, transform.h) for
+// triangles whose vertices lie within 128 pixels of each other: their edge
+// functions relative to a vertex, |E| < 2^31, are exact in 32-bit lanes.
+// No include guard: each including file compiles it for its own target.
+#include <hwy/highway.h>
+
+#include "raster/setup_block.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace valgus::raster::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DI = hn::ScalableTag<std::int32_t>;
+using DU = hn::RebindToUnsigned<DI>;
+using VI = hn::Vec<DI>;
+using MI = hn::Mask<DI>;
+
+// Twice the signed area, or an edge function: (by - ay)(px - ax) - (bx - ax)(py - ay).
+HWY_INLINE VI Edge(VI ax, VI ay, VI bx, VI by, VI px, VI py) {
+  return hn::Sub(hn::Mul(hn::Sub(by, ay), hn::Sub(px, ax)), hn::Mul(hn::Sub(bx, ax), hn::Sub(py, ay)));
+}
+
+// Edge p -> q at the centre (ox, oy) with the fill rule's bias, and its
+// steps one pixel right and one down: the rasterizer's test, in 32 bits.
+struct EdgeSteps {
+  VI e, sx, sy;
+};
+HWY_INLINE EdgeSteps Steps(DI di, VI px, VI py, VI qx, VI qy, VI ox, VI oy) {
+  const VI dx = hn::Sub(qx, px), dy = hn::Sub(qy, py);
+  const VI zero = hn::Zero(di);
+  const MI top_left = hn::Or(hn::Gt(dy, zero), hn::And(hn::Eq(dy, zero), hn::Lt(dx, zero)));
+  const VI bias = hn::IfThenZeroElse(top_left, hn::Set(di, -1));
+  return {hn::Add(Edge(px, py, qx, qy, ox, oy), bias), hn::ShiftLeft<kSubpixelBits>(dy),
+          hn::Neg(hn::ShiftLeft<kSubpixelBits>(dx))};
+}
+
+void Setup(SetupBlock& b) {
+  const DI di;
+  const DU du;
+  const int N = static_cast<int>(hn::Lanes(di));
+  const std::int32_t* words = reinterpret_cast<const std::int32_t*>(b.screen);
+  static_assert(sizeof(ScreenVertex) == 5 * sizeof(std::int32_t));
+  const VI five = hn::Set(di, 5), zero = hn::Zero(di), minus_one = hn::Set(di, -1);
+  const VI one = hn::Set(di, kSubpixel), half = hn::Set(di, kSubpixel / 2);
+  const VI last_x = hn::Set(di, b.width - 1), last_y = hn::Set(di, b.height - 1);
+  const VI near_limit = hn::Set(di, 128 * kSubpixel), small_limit = hn::Set(di, 2 * kSubpixel);
+  const VI lane = hn::Iota(di, 0);
+  int kept = 0, i = 0;
+  for (; i + N <= b.count; i += N) {
+    hn::Vec<DU> t0, t1, t2;
+    hn::LoadInterleaved3(du, &b.triangles[i].x, t0, t1, t2);
+    const VI i0 = hn::Mul(hn::BitCast(di, t0), five), i1 = hn::Mul(hn::BitCast(di, t1), five),
+             i2 = hn::Mul(hn::BitCast(di, t2), five);
+    const VI x0 = hn::GatherIndex(di, words, i0), y0 = hn::GatherIndex(di, words + 1, i0);
+    const VI x1 = hn::GatherIndex(di, words, i1), y1 = hn::GatherIndex(di, words + 1, i1);
+    const VI x2 = hn::GatherIndex(di, words, i2), y2 = hn::GatherIndex(di, words + 1, i2);
+    const VI c0 = hn::GatherIndex(di, words + 4, i0), c1 = hn::GatherIndex(di, words + 4, i1),
+             c2 = hn::GatherIndex(di, words + 4, i2);
+    const MI outside = hn::Ne(hn::And(hn::And(c0, c1), c2), zero);  // wholly outside one plane
+    const MI crossing = hn::Ne(hn::Or(hn::Or(c0, c1), c2), zero);
+    const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
+    const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
+    const VI span_x = hn::Sub(hi_x, lo_x), span_y = hn::Sub(hi_y, lo_y);
+    const MI near = hn::And(hn::Lt(span_x, near_limit), hn::Lt(span_y, near_limit));
+    // Left to the scalar path: clipping, or too large for 32 bits.
+    const MI scalar = hn::AndNot(outside, hn::Or(crossing, hn::Not(near)));
+    const MI decide = hn::Not(hn::Or(outside, scalar));
+    // Area relative to vertex 0 (exact for near lanes).
+    const VI area = Edge(x0, y0, x1, y1, x2, y2);
+    const MI back = hn::Lt(area, zero);
+    MI keep = hn::And(decide, hn::Ne(area, zero));
+    if (b.cull_back) keep = hn::AndNot(back, keep);
+    // pixel_box(): centres within the bounds, clamped to the image.
+    const VI bx0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_x, half), hn::Sub(one, hn::Set(di, 1)))));
+    const VI by0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_y, half), hn::Sub(one, hn::Set(di, 1)))));
+    const VI bx1 = hn::Min(last_x, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, half)));
+    const VI by1 = hn::Min(last_y, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_y, half)));
+    keep = hn::AndNot(hn::Or(hn::Gt(bx0, bx1), hn::Gt(by0, by1)), keep);
+    // Under 2 pixels across: at most 2 x 2 centres, tested here.
+    const MI small = hn::And(keep, hn::And(hn::Lt(span_x, small_limit), hn::Lt(span_y, small_limit)));
+    if (!hn::AllFalse(di, small)) {
+      // Raster order: a back face swaps vertices 1 and 2.
+      const VI rx1 = hn::IfThenElse(back, x2, x1), ry1 = hn::IfThenElse(back, y2, y1);
+      const VI rx2 = hn::IfThenElse(back, x1, x2), ry2 = hn::IfThenElse(back, y1, y2);
+      const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0), half), oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0), half);
+      const EdgeSteps e0 = Steps(di, rx1, ry1, rx2, ry2, ox, oy);
+      const EdgeSteps e1 = Steps(di, rx2, ry2, x0, y0, ox, oy);
+      const EdgeSteps e2 = Steps(di, x0, y0, rx1, ry1, ox, oy);
+      const VI no_right = hn::IfThenElseZero(hn::Eq(bx0, bx1), minus_one);
+      const VI no_below = hn::IfThenElseZero(hn::Eq(by0, by1), minus_one);
+      const VI at00 = hn::Or(hn::Or(e0.e, e1.e), e2.e);
+      const VI at10 = hn::Or(hn::Or(hn::Or(hn::Add(e0.e, e0.sx), hn::Add(e1.e, e1.sx)), hn::Add(e2.e, e2.sx)), no_right);
+      const VI at01 = hn::Or(hn::Or(hn::Or(hn::Add(e0.e, e0.sy), hn::Add(e1.e, e1.sy)), hn::Add(e2.e, e2.sy)), no_below);
+      const VI at11 = hn::Or(hn::Or(hn::Or(hn::Add(hn::Add(e0.e, e0.sx), e0.sy), hn::Add(hn::Add(e1.e, e1.sx), e1.sy)),
+                                    hn::Add(hn::Add(e2.e, e2.sx), e2.sy)),
+                             hn::Or(no_right, no_below));
+      const MI none = hn::Lt(hn::And(hn::And(at00, at10), hn::And(at01, at11)), zero);
+      keep = hn::AndNot(hn::And(small, none), keep);
+    }
+    const MI out = hn::Or(keep, scalar);
+    const VI marker = hn::IfThenElse(scalar, hn::Set(di, kScalarPath), bx0);
+    const VI offset = hn::Add(lane, hn::Set(di, i));
+    hn::CompressStore(hn::BitCast(du, offset), hn::RebindMask(du, out), du, b.offset + kept);
+    hn::CompressStore(marker, out, di, b.min_x + kept);
+    hn::CompressStore(by0, out, di, b.min_y + kept);
+    hn::CompressStore(bx1, out, di, b.max_x + kept);
+    kept += static_cast<int>(hn::CompressStore(by1, out, di, b.max_y + kept));
+  }
+  b.kept = kept;
+  b.processed = i;
+}
+
+}  // namespace valgus::raster::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+namespace valgus::raster {
+
+void VALGUS_SETUP_ENTRY(SetupBlock& block) { HWY_NAMESPACE::Setup(block); }
+
+}  // namespace valgus::raster
