@@ -6,8 +6,11 @@
 // Phong pixels are interpolated here and lit in SIMD batches.
 #include "raster/resolve.h"
 
+#include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
 #include "shading/batch.h"
+
+#include <algorithm>
 
 namespace valgus::raster {
 namespace {
@@ -46,27 +49,50 @@ class FloatPixels {
 };
 
 // Collects the tile's colours in its float buffer, then encodes them row by
-// row, SIMD-wide, into the 8-bit image.
+// row, SIMD-wide, into the 8-bit image. Only each row's span of shaded
+// pixels is encoded; the background around it is copied as its code.
 class SrgbPixels {
  public:
   SrgbPixels(SrgbImage& image, TileBuffers& buf, const TileRect& rect, const glm::vec3& background)
-      : image_(image), color_(buf.color), rect_(rect), background_(background) {}
-  void put(int x, int y, const glm::vec3& c) {
-    float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
-    p[0] = c.x, p[1] = c.y, p[2] = c.z;
+      : image_(image), color_(buf.color), rect_(rect), background_(background) {
+    const SrgbCodeTable& code = srgb_code_table();
+    background_code_[0] = code(background.x), background_code_[1] = code(background.y),
+    background_code_[2] = code(background.z);
+    std::fill_n(first_, kTileSize, kTileSize);
+    std::fill_n(last_, kTileSize, -1);
   }
-  void put_background(int x, int y) { put(x, y, background_); }
+  void put(int x, int y, const glm::vec3& c) {
+    const int lx = x - rect_.x0, ly = y - rect_.y0;
+    float* p = color_ + 3 * (ly * kTileSize + lx);
+    p[0] = c.x, p[1] = c.y, p[2] = c.z;
+    first_[ly] = std::min(first_[ly], lx);
+    last_[ly] = std::max(last_[ly], lx);
+  }
+  void put_background(int x, int y) {
+    float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+    p[0] = background_.x, p[1] = background_.y, p[2] = background_.z;
+  }
   void finish() {
-    for (int y = rect_.y0; y < rect_.y1; ++y)
-      encode_srgb(color_ + 3 * (y - rect_.y0) * kTileSize, 3 * static_cast<std::size_t>(rect_.width()),
-                  image_.rgb.data() + 3 * (static_cast<std::size_t>(y) * image_.width + rect_.x0));
+    for (int ly = 0; ly < rect_.height(); ++ly) {
+      std::uint8_t* row = image_.rgb.data() + 3 * (static_cast<std::size_t>(rect_.y0 + ly) * image_.width + rect_.x0);
+      const int first = std::min(first_[ly], rect_.width()), last = last_[ly];
+      fill_background(row, 0, first);
+      if (last >= first) encode_srgb(color_ + 3 * (ly * kTileSize + first), 3 * std::size_t(last - first + 1), row + 3 * first);
+      fill_background(row, std::max(first, last + 1), rect_.width());
+    }
   }
 
  private:
+  void fill_background(std::uint8_t* row, int from, int to) const {
+    for (int x = from; x < to; ++x) std::copy_n(background_code_, 3, row + 3 * x);
+  }
+
   SrgbImage& image_;
   float* color_;
   TileRect rect_;
   glm::vec3 background_;
+  std::uint8_t background_code_[3];
+  int first_[kTileSize], last_[kTileSize];  // span of shaded pixels per row
 };
 
 template <typename Pixels>
