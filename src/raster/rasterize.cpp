@@ -7,7 +7,6 @@
 #include "shading/reflection.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace valgus::raster {
 namespace {
@@ -111,9 +110,11 @@ inline Edge make_edge(const Corners& t, int k, std::int64_t px, std::int64_t py)
 }
 
 // floor(a / b) for b > 0. A double division estimates it (integer division
-// is several times slower) and exact integer checks correct the estimate.
+// is several times slower; the cast truncates, a call to floor would cost
+// more than the one correction step it saves) and exact integer checks
+// correct the estimate.
 inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  std::int64_t q = static_cast<std::int64_t>(std::floor(double(a) / double(b)));
+  std::int64_t q = static_cast<std::int64_t>(double(a) / double(b));
   while (q * b > a) --q;
   while ((q + 1) * b <= a) ++q;
   return q;

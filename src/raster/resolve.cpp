@@ -50,11 +50,12 @@ class FloatPixels {
 
 // Collects the tile's colours in its float buffer, then encodes them row by
 // row, SIMD-wide, into the 8-bit image. Only each row's span of shaded
-// pixels is encoded; the background around it is copied as its code.
+// pixels is encoded (background pixels inside it filled in first); the
+// background around it is copied as its code.
 class SrgbPixels {
  public:
   SrgbPixels(SrgbImage& image, TileBuffers& buf, const TileRect& rect, const glm::vec3& background)
-      : image_(image), color_(buf.color), rect_(rect), background_(background) {
+      : image_(image), color_(buf.color), ids_(buf.id), rect_(rect), background_(background) {
     const SrgbCodeTable& code = srgb_code_table();
     background_code_[0] = code(background.x), background_code_[1] = code(background.y),
     background_code_[2] = code(background.z);
@@ -68,16 +69,19 @@ class SrgbPixels {
     first_[ly] = std::min(first_[ly], lx);
     last_[ly] = std::max(last_[ly], lx);
   }
-  void put_background(int x, int y) {
-    float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
-    p[0] = background_.x, p[1] = background_.y, p[2] = background_.z;
-  }
+  void put_background(int, int) {}  // see finish()
   void finish() {
     for (int ly = 0; ly < rect_.height(); ++ly) {
       std::uint8_t* row = image_.rgb.data() + 3 * (static_cast<std::size_t>(rect_.y0 + ly) * image_.width + rect_.x0);
       const int first = std::min(first_[ly], rect_.width()), last = last_[ly];
       fill_background(row, 0, first);
-      if (last >= first) encode_srgb(color_ + 3 * (ly * kTileSize + first), 3 * std::size_t(last - first + 1), row + 3 * first);
+      if (last >= first) {
+        float* colors = color_ + 3 * ly * kTileSize;
+        for (int lx = first; lx <= last; ++lx)
+          if (ids_[ly * kTileSize + lx] == TileBuffers::kEmpty)
+            colors[3 * lx] = background_.x, colors[3 * lx + 1] = background_.y, colors[3 * lx + 2] = background_.z;
+        encode_srgb(colors + 3 * first, 3 * std::size_t(last - first + 1), row + 3 * first);
+      }
       fill_background(row, std::max(first, last + 1), rect_.width());
     }
   }
@@ -89,6 +93,7 @@ class SrgbPixels {
 
   SrgbImage& image_;
   float* color_;
+  const std::uint32_t* ids_;
   TileRect rect_;
   glm::vec3 background_;
   std::uint8_t background_code_[3];
