@@ -149,12 +149,12 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
         setup_block(block);
         chunk.culled += static_cast<std::uint64_t>(block.processed - block.kept);
         for (int k = 0; k < block.kept; ++k) {
-          const std::uint64_t t = local + offset[k];
-          if (min_x[k] == kScalarPath)
-            one_triangle(t);
+          const std::uint32_t j = offset[k];
+          if (min_x[j] == kScalarPath)
+            one_triangle(local + j);
           else
-            bin(grid, chunk, {min_x[k], min_y[k], max_x[k], max_y[k]},
-                static_cast<std::uint32_t>(o.triangle_base + t - chunk.first));
+            bin(grid, chunk, {min_x[j], min_y[j], max_x[j], max_y[j]},
+                static_cast<std::uint32_t>(o.triangle_base + local + j - chunk.first));
         }
         for (std::uint64_t t = local + block.processed; t < local + block.count; ++t) one_triangle(t);
         local += block.count;

@@ -21,12 +21,13 @@ struct SetupBlock {
   const ScreenVertex* screen;   // the object's vertices
   int width, height;
   bool cull_back;               // the object's material is not double-sided
-  // Out, for the triangles not culled, in order: offset in the block and
-  // pixel box; min_x = kScalarPath marks a triangle left to the scalar path.
-  // Each array needs room for count + 16 entries (vector stores).
+  // Out: the offsets in the block of the triangles not culled, in order
+  // (`kept` of them), and per offset its pixel box, min_x = kScalarPath
+  // marking a triangle left to the scalar path. Each array needs room for
+  // count + 16 entries (vector stores).
   std::uint32_t* offset;
   std::int32_t *min_x, *min_y, *max_x, *max_y;
-  int kept;       // entries written
+  int kept;       // offsets written
   int processed;  // triangles decided: a multiple of the vector width; the rest is the caller's
 };
 

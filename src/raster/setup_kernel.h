@@ -9,6 +9,9 @@
 
 #include "raster/setup_block.h"
 
+#include <bit>
+#include <cstring>
+
 HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
@@ -47,7 +50,6 @@ void Setup(SetupBlock& b) {
   const VI one = hn::Set(di, kSubpixel), half = hn::Set(di, kSubpixel / 2);
   const VI last_x = hn::Set(di, b.width - 1), last_y = hn::Set(di, b.height - 1);
   const VI near_limit = hn::Set(di, 128 * kSubpixel), small_limit = hn::Set(di, 2 * kSubpixel);
-  const VI lane = hn::Iota(di, 0);
   int kept = 0, i = 0;
   for (; i + N <= b.count; i += N) {
     hn::Vec<DU> t0, t1, t2;
@@ -100,14 +102,18 @@ void Setup(SetupBlock& b) {
       const MI none = hn::Lt(hn::And(hn::And(at00, at10), hn::And(at01, at11)), zero);
       keep = hn::AndNot(hn::And(small, none), keep);
     }
-    const MI out = hn::Or(keep, scalar);
-    const VI marker = hn::IfThenElse(scalar, hn::Set(di, kScalarPath), bx0);
-    const VI offset = hn::Add(lane, hn::Set(di, i));
-    hn::CompressStore(hn::BitCast(du, offset), hn::RebindMask(du, out), du, b.offset + kept);
-    hn::CompressStore(marker, out, di, b.min_x + kept);
-    hn::CompressStore(by0, out, di, b.min_y + kept);
-    hn::CompressStore(bx1, out, di, b.max_x + kept);
-    kept += static_cast<int>(hn::CompressStore(by1, out, di, b.max_y + kept));
+    // The boxes are stored for every lane, the offsets of the kept ones
+    // listed from the mask's bits (Highway's AVX2 CompressStore would
+    // rebuild a 1 KB table on each call).
+    hn::StoreU(hn::IfThenElse(scalar, hn::Set(di, kScalarPath), bx0), di, b.min_x + i);
+    hn::StoreU(by0, di, b.min_y + i);
+    hn::StoreU(bx1, di, b.max_x + i);
+    hn::StoreU(by1, di, b.max_y + i);
+    std::uint8_t bytes[8] = {};
+    hn::StoreMaskBits(di, hn::Or(keep, scalar), bytes);
+    std::uint64_t bits;
+    std::memcpy(&bits, bytes, sizeof bits);
+    for (; bits; bits &= bits - 1) b.offset[kept++] = static_cast<std::uint32_t>(i + std::countr_zero(bits));
   }
   b.kept = kept;
   b.processed = i;

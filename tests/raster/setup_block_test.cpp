@@ -108,8 +108,10 @@ void expect_kernel_matches(void (*kernel)(SetupBlock&)) {
                    0, 0};
       kernel(b);
       ASSERT_GT(b.processed, b.count - 16);
-      for (int k = 0; k < b.kept; ++k)
-        got.push_back({static_cast<std::uint32_t>(first + offset[k]), x0[k] == kScalarPath, {x0[k], y0[k], x1[k], y1[k]}});
+      for (int k = 0; k < b.kept; ++k) {
+        const std::uint32_t j = offset[k];
+        got.push_back({static_cast<std::uint32_t>(first + j), x0[j] == kScalarPath, {x0[j], y0[j], x1[j], y1[j]}});
+      }
       // The rest of the block is the caller's: decide it as the reference does.
       std::vector<glm::uvec3> rest(tris.begin() + first + b.processed, tris.begin() + first + b.count);
       for (const Expected& e : reference(rest, screen, cull_back))
