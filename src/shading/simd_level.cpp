@@ -1,5 +1,9 @@
 #include "shading/simd_level.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <string_view>
+
 namespace valgus::shading {
 namespace {
 
@@ -22,10 +26,22 @@ SimdLevel detect() {
   return SimdLevel::baseline;
 }
 
+// VALGUS_SIMD=baseline|avx2|avx512 caps the level (never above what the
+// CPU runs), so that every kernel copy can be tested on one machine.
+SimdLevel capped(SimdLevel detected) {
+  const char* cap = std::getenv("VALGUS_SIMD");
+  if (!cap) return detected;
+  const std::string_view name(cap);
+  const SimdLevel wanted = name == "baseline" ? SimdLevel::baseline
+                           : name == "avx2"   ? SimdLevel::avx2
+                                              : SimdLevel::avx512;
+  return std::min(wanted, detected);
+}
+
 }  // namespace
 
 SimdLevel simd_level() {
-  static const SimdLevel level = detect();
+  static const SimdLevel level = capped(detect());
   return level;
 }
 

@@ -1,0 +1,325 @@
+// Edge-function rasterization in fixed point: exact integer edge tests at
+// pixel centres with the top-left rule, so that pixels on an edge shared by
+// two triangles are drawn exactly once.
+//
+// Written once and compiled once per instruction set by the rasterize_*.cpp
+// files (as vertex_kernel.h is), with floating-point contraction off so that
+// every copy computes the same depths bit for bit; VALGUS_RASTER_ENTRY names
+// this copy's entry point. Small triangles test a block of pixel centres
+// per vector (NarrowBlock); the rest is scalar.
+// No include guard: each including file compiles it for its own target.
+#include <hwy/highway.h>
+
+#include "raster/tile.h"
+#include "raster/transform.h"
+#include "shading/reflection.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdlib>
+#include <cstring>
+
+HWY_BEFORE_NAMESPACE();
+namespace valgus::raster::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+namespace {
+
+// A bin entry re-read: the triangle's window-space vertices in raster order
+// (positive area) and where it came from.
+struct Corners {
+  std::int32_t x[3], y[3];
+  float z[3], inv_w[3];
+  double inv_area2;  // 1 / (twice the area), positive
+  PixelBox box;
+  std::uint32_t object;
+  std::uint32_t triangle;  // in the object's mesh
+  bool back_face;
+  const ClipBary* bary;  // nullptr if not clipped
+
+  // Which original vertex raster vertex k interpolates from: a back face is
+  // rasterized with vertices 1 and 2 swapped, so that its edge functions are
+  // positive inside; a clipped piece's bary is in raster order already.
+  int source_vertex(int k) const { return back_face && !bary && k ? 3 - k : k; }
+};
+
+// Walks one chunk's bin for one tile, turning entries back into triangles.
+// Entries increase within a bin, so the object cursor only moves forward.
+class BinReader {
+ public:
+  BinReader(const Frame& f, const SetupChunk& chunk) : f_(f), chunk_(chunk) {
+    auto it = std::upper_bound(f.objects.begin(), f.objects.end(), chunk.first,
+                               [](std::uint64_t t, const ObjectFrame& o) { return t < o.triangle_base; });
+    object_ = static_cast<std::size_t>(it - f.objects.begin()) - 1;
+  }
+
+  Corners read(std::uint32_t ref) {
+    Corners c;
+    const ScreenVertex* v[3];
+    if (ref & kClippedBit) {
+      const ClippedTriangle& t = chunk_.clipped[ref & ~kClippedBit];
+      v[0] = &t.v[0], v[1] = &t.v[1], v[2] = &t.v[2];
+      c.object = t.object;
+      c.triangle = t.triangle;
+      c.back_face = t.back_face;
+      c.bary = &t.bary;
+    } else {
+      const std::uint64_t g = chunk_.first + ref;
+      while (object_ + 1 < f_.objects.size() && g >= f_.objects[object_ + 1].triangle_base) ++object_;
+      const ObjectFrame& o = f_.objects[object_];
+      c.object = static_cast<std::uint32_t>(object_);
+      c.triangle = static_cast<std::uint32_t>(g - o.triangle_base);
+      const glm::uvec3 tri = o.mesh->triangles[c.triangle];
+      const ScreenVertex* screen = f_.screen.data() + o.vertex_base;
+      v[0] = &screen[tri.x], v[1] = &screen[tri.y], v[2] = &screen[tri.z];
+      c.back_face = edge_function(v[0]->x, v[0]->y, v[1]->x, v[1]->y, v[2]->x, v[2]->y) < 0;
+      if (c.back_face) std::swap(v[1], v[2]);
+      c.bary = nullptr;
+    }
+    for (int k = 0; k < 3; ++k) {
+      c.x[k] = v[k]->x;
+      c.y[k] = v[k]->y;
+      c.z[k] = v[k]->z;
+      c.inv_w[k] = v[k]->inv_w;
+    }
+    c.inv_area2 = 1.0 / double(edge_function(c.x[0], c.y[0], c.x[1], c.y[1], c.x[2], c.y[2]));
+    c.box = pixel_box(*v[0], *v[1], *v[2], f_.width, f_.height);
+    return c;
+  }
+
+ private:
+  const Frame& f_;
+  const SetupChunk& chunk_;
+  std::size_t object_;
+};
+
+// Flat shading: the lecture's constant shading, one geometric normal per
+// triangle, lit at its centroid; a back face (double-sided) is lit with -n.
+// Computed only for triangles that won pixels.
+glm::vec3 light_flat(const Frame& f, const std::uint32_t (&vertex)[3], std::uint32_t material, bool back) {
+  const glm::vec3& p0 = f.world_position[vertex[0]];
+  const glm::vec3& p1 = f.world_position[vertex[1]];
+  const glm::vec3& p2 = f.world_position[vertex[2]];
+  const glm::vec3 cross = glm::cross(p1 - p0, p2 - p0);
+  const float len = glm::length(cross);
+  glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
+  if (back) n = -n;
+  const glm::vec3 centroid = (p0 + p1 + p2) / 3.0f;
+  const MaterialFrame& m = f.materials[material];
+  return shading::illuminate(m.model, m.terms, f.lights, centroid, n, glm::normalize(f.eye - centroid));
+}
+
+struct Edge {
+  std::int64_t value;   // at the first pixel centre of the current row
+  std::int64_t step_x;  // per pixel to the right
+  std::int64_t step_y;  // per row down
+};
+
+// The edge opposite vertex k, from vertex k+1 to vertex k+2.
+inline Edge make_edge(const Corners& t, int k, std::int64_t px, std::int64_t py) {
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const std::int64_t ax = t.x[a], ay = t.y[a], bx = t.x[b], by = t.y[b];
+  return {edge_function(ax, ay, bx, by, px, py) + fill_rule_bias(ax, ay, bx, by), (by - ay) * kSubpixel,
+          -(bx - ax) * kSubpixel};
+}
+
+// floor(a / b) for b > 0. A double division estimates it (integer division
+// is several times slower; the cast truncates, a call to floor would cost
+// more than the one correction step it saves) and exact integer checks
+// correct the estimate.
+inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = static_cast<std::int64_t>(double(a) / double(b));
+  while (q * b > a) --q;
+  while ((q + 1) * b <= a) ++q;
+  return q;
+}
+
+// The narrow case, a box at most 4 pixels wide, when it has more pixels
+// than the scalar loop tests faster (2 x 2), a block of 4 x N/4 pixel
+// centres per vector: the same edge values and depths as the scalar loop
+// (int32 lanes, checked to hold them; float products added in the same
+// order), then a scalar depth test of the covered centres only. Returns
+// false, doing nothing, where 32 bits would not hold the edge values or the
+// target has no vectors.
+HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::int64_t (&bias)[3], int x0, int y0,
+                             int y1, int width, float dz1, float dz2, const TileRect& rect, std::uint32_t id,
+                             TileBuffers& buf, bool& won) {
+#if HWY_TARGET == HWY_SCALAR
+  (void)t, (void)e, (void)bias, (void)x0, (void)y0, (void)y1, (void)width, (void)dz1, (void)dz2, (void)rect, (void)id,
+      (void)buf, (void)won;
+  return false;
+#else
+  const hn::ScalableTag<std::int32_t> di;
+  const hn::RebindToFloat<decltype(di)> df;
+  constexpr int kMaxLanes = 16;
+  const int N = static_cast<int>(hn::Lanes(di));
+  if (N > kMaxLanes || N < 4) return false;
+  const int rows = N / 4;
+  const std::int64_t height = y1 - y0;
+  for (int k = 0; k < 3; ++k) {
+    const std::int64_t reach = std::abs(e[k].value) + 4 * std::abs(e[k].step_x) + (height + rows) * std::abs(e[k].step_y);
+    if (reach >= (std::int64_t(1) << 31)) return false;
+  }
+  const auto lane = hn::Iota(di, 0);
+  const auto dx = hn::And(lane, hn::Set(di, 3)), dy = hn::ShiftRight<2>(lane);
+  const auto inside_x = hn::Lt(dx, hn::Set(di, width));
+  hn::Vec<decltype(di)> w[3];
+  for (int k = 0; k < 3; ++k)
+    w[k] = hn::Add(hn::Add(hn::Set(di, static_cast<std::int32_t>(e[k].value)),
+                           hn::Mul(dx, hn::Set(di, static_cast<std::int32_t>(e[k].step_x)))),
+                   hn::Mul(dy, hn::Set(di, static_cast<std::int32_t>(e[k].step_y))));
+  const auto zero = hn::Zero(di);
+  const auto z0 = hn::Set(df, t.z[0]), vdz1 = hn::Set(df, dz1), vdz2 = hn::Set(df, dz2);
+  const auto b1 = hn::Set(di, static_cast<std::int32_t>(bias[1])), b2 = hn::Set(di, static_cast<std::int32_t>(bias[2]));
+  alignas(64) float zs[kMaxLanes];
+  for (int y = y0; y < y1; y += rows) {
+    const auto inside = hn::And(inside_x, hn::Lt(dy, hn::Set(di, y1 - y)));
+    const auto covered = hn::AndNot(hn::Lt(hn::Or(hn::Or(w[0], w[1]), w[2]), zero), inside);
+    if (!hn::AllFalse(di, covered)) {
+      const auto z = hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, hn::Sub(w[1], b1)), vdz1)),
+                             hn::Mul(hn::ConvertTo(df, hn::Sub(w[2], b2)), vdz2));
+      hn::Store(z, df, zs);
+      std::uint8_t bytes[8] = {};
+      hn::StoreMaskBits(di, covered, bytes);
+      std::uint64_t bits;
+      std::memcpy(&bits, bytes, sizeof bits);
+      for (; bits; bits &= bits - 1) {
+        const int j = std::countr_zero(bits);
+        const int index = (y + (j >> 2) - rect.y0) * kTileSize + (x0 + (j & 3) - rect.x0);
+        if (zs[j] < buf.depth[index]) {
+          buf.depth[index] = zs[j];
+          buf.id[index] = id;
+          won = true;
+        }
+      }
+    }
+    for (int k = 0; k < 3; ++k) w[k] = hn::Add(w[k], hn::Set(di, static_cast<std::int32_t>(e[k].step_y * rows)));
+  }
+  return true;
+#endif
+}
+
+// Depth-tests the triangle's pixels inside the tile; returns whether it won
+// any. On success `planes` holds its barycentric planes over the tile.
+// Each row is reduced to its span of covered pixels by solving
+// E_k + i step_x,k >= 0 exactly in integers, so the inner loop is a plain
+// depth test with no per-pixel edge tests.
+bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuffers& buf, BaryPlanes& planes) {
+  const int x0 = std::max(t.box.min_x, rect.x0), x1 = std::min(t.box.max_x + 1, rect.x1);
+  const int y0 = std::max(t.box.min_y, rect.y0), y1 = std::min(t.box.max_y + 1, rect.y1);
+  if (x0 >= x1 || y0 >= y1) return false;
+  const std::int64_t px = std::int64_t(x0) * kSubpixel + kSubpixel / 2;
+  const std::int64_t py = std::int64_t(y0) * kSubpixel + kSubpixel / 2;
+  const Edge e[3] = {make_edge(t, 0, px, py), make_edge(t, 1, px, py), make_edge(t, 2, px, py)};
+  const std::int64_t bias[3] = {fill_rule_bias(t.x[1], t.y[1], t.x[2], t.y[2]),
+                                fill_rule_bias(t.x[2], t.y[2], t.x[0], t.y[0]),
+                                fill_rule_bias(t.x[0], t.y[0], t.x[1], t.y[1])};
+  // Depth is affine in window space: z = z0 + (E1 (z1 - z0) + E2 (z2 - z0)) / 2A,
+  // with E_k the (unbiased) edge function opposite vertex k.
+  const float dz1 = static_cast<float>((t.z[1] - t.z[0]) * t.inv_area2);
+  const float dz2 = static_cast<float>((t.z[2] - t.z[0]) * t.inv_area2);
+  const float dzdx = float(e[1].step_x) * dz1 + float(e[2].step_x) * dz2;
+  const int width = x1 - x0;
+  bool won = false;
+  std::int64_t row[3] = {e[0].value, e[1].value, e[2].value};
+  if (width <= 4 && width * (y1 - y0) > 4 && NarrowBlocks(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)) {
+    // done SIMD-wide
+  } else if (width <= 4) {
+    // Narrow boxes (most small triangles): testing each pixel centre costs
+    // less than the spans' divisions.
+    for (int y = y0; y < y1; ++y, row[0] += e[0].step_y, row[1] += e[1].step_y, row[2] += e[2].step_y) {
+      float* depth = buf.depth + (y - rect.y0) * kTileSize - rect.x0;
+      std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
+      for (int i = 0; i < width; ++i) {
+        const std::int64_t w0 = row[0] + e[0].step_x * i, w1 = row[1] + e[1].step_x * i,
+                           w2 = row[2] + e[2].step_x * i;
+        if ((w0 | w1 | w2) < 0) continue;
+        const float z = t.z[0] + float(w1 - bias[1]) * dz1 + float(w2 - bias[2]) * dz2;
+        const int x = x0 + i;
+        if (z < depth[x]) {
+          depth[x] = z;
+          ids[x] = id;
+          won = true;
+        }
+      }
+    }
+  } else {
+  for (int y = y0; y < y1; ++y, row[0] += e[0].step_y, row[1] += e[1].step_y, row[2] += e[2].step_y) {
+    std::int64_t first = 0, last = width - 1;  // pixel offsets from x0
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t s = e[k].step_x, v = row[k];
+      if (s > 0)
+        first = std::max(first, -floor_div(v, s));  // ceil(-v / s)
+      else if (s < 0)
+        last = std::min(last, floor_div(v, -s));
+      else if (v < 0)
+        last = -1;
+    }
+    if (first > last) continue;
+    const int xa = x0 + int(first), xb = x0 + int(last) + 1;
+    const float z_first = t.z[0] + float(row[1] + e[1].step_x * first - bias[1]) * dz1 +
+                          float(row[2] + e[2].step_x * first - bias[2]) * dz2;
+    float* depth = buf.depth + (y - rect.y0) * kTileSize - rect.x0;
+    std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
+    for (int x = xa; x < xb; ++x) {
+      const float z = z_first + dzdx * float(x - xa);
+      const bool nearer = z < depth[x];
+      depth[x] = nearer ? z : depth[x];
+      ids[x] = nearer ? id : ids[x];
+      won |= nearer;
+    }
+  }
+  }
+  if (!won) return false;
+  // q_k = lambda_k / w_k = E_k / (2A w_k), from the unbiased edge values at
+  // the first pixel (x0, y0), moved back to the tile's first pixel. Planes
+  // are stored in the order of the vertices they interpolate from (see
+  // Corners::source_vertex).
+  for (int k = 0; k < 3; ++k) {
+    const double scale = t.inv_area2 * t.inv_w[k];
+    const double gx = double(e[k].step_x) * scale, gy = double(e[k].step_y) * scale;
+    const int j = t.source_vertex(k);
+    planes.c[j] = float(double(e[k].value - bias[k]) * scale - gx * (x0 - rect.x0) - gy * (y0 - rect.y0));
+    planes.gx[j] = float(gx);
+    planes.gy[j] = float(gy);
+  }
+  return true;
+}
+
+}  // namespace
+
+void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, int tile, const TileRect& rect,
+                   TileBuffers& buf) {
+  std::fill_n(buf.depth, kTileSize * kTileSize, 1.0f);
+  std::fill_n(buf.id, kTileSize * kTileSize, TileBuffers::kEmpty);
+  buf.entries.clear();
+  for (const SetupChunk& chunk : chunks) {
+    if (chunk.bins[tile].empty()) continue;
+    BinReader reader(frame, chunk);
+    for (std::uint32_t ref : chunk.bins[tile]) {
+      const Corners t = reader.read(ref);
+      // Only a triangle that wins a pixel (for now) needs an entry.
+      const auto id = static_cast<std::uint32_t>(buf.entries.size());
+      BaryPlanes planes;
+      if (!rasterize(t, id, rect, buf, planes)) continue;
+      const ObjectFrame& o = frame.objects[t.object];
+      const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
+      const std::uint32_t material =
+          o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[t.triangle];
+      TileEntry& e = buf.entries.emplace_back();
+      e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0)};
+      if (o.shading == ShadingMode::flat) e.flat_color = light_flat(frame, e.vertex, material, t.back_face);
+    }
+  }
+}
+
+}  // namespace valgus::raster::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+namespace valgus::raster {
+
+void VALGUS_RASTER_ENTRY(const Frame& frame, const std::vector<SetupChunk>& chunks, int tile, const TileRect& rect,
+                         TileBuffers& buffers) {
+  HWY_NAMESPACE::RasterizeTile(frame, chunks, tile, rect, buffers);
+}
+
+}  // namespace valgus::raster
