@@ -133,13 +133,14 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return q;
 }
 
-// The narrow case, a box at most 4 pixels wide, when it has more pixels
-// than the scalar loop tests faster (2 x 2), a block of 4 x N/4 pixel
-// centres per vector: the same edge values and depths as the scalar loop
-// (int32 lanes, checked to hold them; float products added in the same
-// order), then a scalar depth test of the covered centres only. Returns
-// false, doing nothing, where 32 bits would not hold the edge values or the
-// target has no vectors.
+// Boxes up to 8 pixels wide with more pixels than the scalar loop tests
+// faster (2 x 2): a block of 2^kLog2 x N / 2^kLog2 pixel centres per vector,
+// the same edge values and depths as the scalar loop (int32 lanes, checked
+// to hold them; float products added in the same order), then a scalar
+// depth test of the covered centres only. Returns false, doing nothing,
+// where 32 bits would not hold the edge values or the target has too few
+// lanes.
+template <int kLog2>
 HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::int64_t (&bias)[3], int x0, int y0,
                              int y1, int width, float dz1, float dz2, const TileRect& rect, std::uint32_t id,
                              TileBuffers& buf, bool& won) {
@@ -151,16 +152,18 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
   const hn::ScalableTag<std::int32_t> di;
   const hn::RebindToFloat<decltype(di)> df;
   constexpr int kMaxLanes = 16;
+  constexpr int kWide = 1 << kLog2;
   const int N = static_cast<int>(hn::Lanes(di));
-  if (N > kMaxLanes || N < 4) return false;
-  const int rows = N / 4;
+  if (N > kMaxLanes || N < kWide) return false;
+  const int rows = N / kWide;
   const std::int64_t height = y1 - y0;
   for (int k = 0; k < 3; ++k) {
-    const std::int64_t reach = std::abs(e[k].value) + 4 * std::abs(e[k].step_x) + (height + rows) * std::abs(e[k].step_y);
+    const std::int64_t reach =
+        std::abs(e[k].value) + kWide * std::abs(e[k].step_x) + (height + rows) * std::abs(e[k].step_y);
     if (reach >= (std::int64_t(1) << 31)) return false;
   }
   const auto lane = hn::Iota(di, 0);
-  const auto dx = hn::And(lane, hn::Set(di, 3)), dy = hn::ShiftRight<2>(lane);
+  const auto dx = hn::And(lane, hn::Set(di, kWide - 1)), dy = hn::ShiftRight<kLog2>(lane);
   const auto inside_x = hn::Lt(dx, hn::Set(di, width));
   hn::Vec<decltype(di)> w[3];
   for (int k = 0; k < 3; ++k)
@@ -184,7 +187,7 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
       std::memcpy(&bits, bytes, sizeof bits);
       for (; bits; bits &= bits - 1) {
         const int j = std::countr_zero(bits);
-        const int index = (y + (j >> 2) - rect.y0) * kTileSize + (x0 + (j & 3) - rect.x0);
+        const int index = (y + (j >> kLog2) - rect.y0) * kTileSize + (x0 + (j & (kWide - 1)) - rect.x0);
         if (zs[j] < buf.depth[index]) {
           buf.depth[index] = zs[j];
           buf.id[index] = id;
@@ -221,7 +224,11 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
   const int width = x1 - x0;
   bool won = false;
   std::int64_t row[3] = {e[0].value, e[1].value, e[2].value};
-  if (width <= 4 && width * (y1 - y0) > 4 && NarrowBlocks(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)) {
+  const bool blocks = width * (y1 - y0) > 4 &&
+                      (width <= 4 ? NarrowBlocks<2>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
+                       : width <= 8 ? NarrowBlocks<3>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
+                                    : false);
+  if (blocks) {
     // done SIMD-wide
   } else if (width <= 4) {
     // Narrow boxes (most small triangles): testing each pixel centre costs
