@@ -226,8 +226,9 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
   std::int64_t row[3] = {e[0].value, e[1].value, e[2].value};
   const bool blocks = width * (y1 - y0) > 4 &&
                       (width <= 4 ? NarrowBlocks<2>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
-                       : width <= 8 ? NarrowBlocks<3>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
-                                    : false);
+                       : width <= 8  ? NarrowBlocks<3>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
+                       : width <= 16 ? NarrowBlocks<4>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
+                                     : false);
   if (blocks) {
     // done SIMD-wide
   } else if (width <= 4) {
