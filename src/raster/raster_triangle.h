@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <climits>
 #include <cstdint>
 
 namespace valgus::raster {
@@ -16,11 +17,16 @@ inline constexpr int kSubpixel = 1 << kSubpixelBits;
 // 1/w, valid when outcode is 0 (in front of the camera, inside the guard
 // band); triangles with a vertex outside go through clipping instead.
 struct ScreenVertex {
-  std::int32_t x, y;
+  std::int32_t x, y;  // x == kOutsideX exactly when outcode != 0
   float z;      // window depth in [0, 1]
   float inv_w;  // 1 / w_clip, for perspective-correct interpolation
   std::uint32_t outcode;
 };
+
+// The x of a vertex outside the view volume: lets the setup kernel tell
+// such vertices by their position alone (a valid x lies within the guard
+// band, far from it).
+inline constexpr std::int32_t kOutsideX = INT32_MIN;
 
 // Barycentric coordinates, in the original triangle, of a clipped
 // sub-triangle's three vertices.

@@ -1,10 +1,11 @@
 #pragma once
 // Triangle setup of one object's triangles, SIMD across triangles: culling
-// (outside one plane, degenerate, back-facing, no pixel centre in the box,
+// (degenerate, back-facing, no pixel centre in the box,
 // small and covering none) and the pixel box of every survivor. Triangles
-// the kernel cannot decide exactly — crossing a clip plane, or so large
-// that their edge functions leave 32 bits — are handed back for the scalar
-// path, in order with the survivors.
+// the kernel cannot decide exactly — with a vertex outside the view volume
+// (ScreenVertex::x == kOutsideX), or so large that their edge functions
+// leave 32 bits — are handed back for the scalar path, in order with the
+// survivors.
 #include "raster/raster_triangle.h"
 
 #include <glm/glm.hpp>

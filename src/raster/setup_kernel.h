@@ -40,13 +40,37 @@ HWY_INLINE EdgeSteps Steps(DI di, VI px, VI py, VI qx, VI qy, VI ox, VI oy) {
           hn::Neg(hn::ShiftLeft<kSubpixelBits>(dx))};
 }
 
+// Window x and y of the vertices `index` (ScreenVertex is five 32-bit
+// words, x and y the first two): one 64-bit gather per pair of lanes
+// instead of one 32-bit gather for each.
+HWY_INLINE void Corner(DI di, const std::int32_t* words, VI index, VI& x, VI& y) {
+#if HWY_TARGET == HWY_SCALAR
+  const VI at = hn::Mul(index, hn::Set(di, 5));
+  x = hn::GatherIndex(di, words, at);
+  y = hn::GatherIndex(di, words + 1, at);
+#else
+  const hn::Repartition<std::int64_t, DI> d64;
+  const hn::Half<DI> dh;
+  const auto pairs = reinterpret_cast<const std::int64_t*>(words);
+  // Byte offsets 20 i = 16 i + 4 i, in 64 bits.
+  const auto offset = [&](auto half) {
+    const auto wide = hn::PromoteTo(d64, half);
+    return hn::Add(hn::ShiftLeft<4>(wide), hn::ShiftLeft<2>(wide));
+  };
+  const auto lo = hn::BitCast(di, hn::GatherOffset(d64, pairs, offset(hn::LowerHalf(dh, index))));
+  const auto hi = hn::BitCast(di, hn::GatherOffset(d64, pairs, offset(hn::UpperHalf(dh, index))));
+  x = hn::ConcatEven(di, hi, lo);
+  y = hn::ConcatOdd(di, hi, lo);
+#endif
+}
+
 void Setup(SetupBlock& b) {
   const DI di;
   const DU du;
   const int N = static_cast<int>(hn::Lanes(di));
   const std::int32_t* words = reinterpret_cast<const std::int32_t*>(b.screen);
   static_assert(sizeof(ScreenVertex) == 5 * sizeof(std::int32_t));
-  const VI five = hn::Set(di, 5), zero = hn::Zero(di), minus_one = hn::Set(di, -1);
+  const VI zero = hn::Zero(di), minus_one = hn::Set(di, -1);
   const VI one = hn::Set(di, kSubpixel), half = hn::Set(di, kSubpixel / 2);
   const VI last_x = hn::Set(di, b.width - 1), last_y = hn::Set(di, b.height - 1);
   const VI near_limit = hn::Set(di, 128 * kSubpixel), small_limit = hn::Set(di, 2 * kSubpixel);
@@ -54,22 +78,21 @@ void Setup(SetupBlock& b) {
   for (; i + N <= b.count; i += N) {
     hn::Vec<DU> t0, t1, t2;
     hn::LoadInterleaved3(du, &b.triangles[i].x, t0, t1, t2);
-    const VI i0 = hn::Mul(hn::BitCast(di, t0), five), i1 = hn::Mul(hn::BitCast(di, t1), five),
-             i2 = hn::Mul(hn::BitCast(di, t2), five);
-    const VI x0 = hn::GatherIndex(di, words, i0), y0 = hn::GatherIndex(di, words + 1, i0);
-    const VI x1 = hn::GatherIndex(di, words, i1), y1 = hn::GatherIndex(di, words + 1, i1);
-    const VI x2 = hn::GatherIndex(di, words, i2), y2 = hn::GatherIndex(di, words + 1, i2);
-    const VI c0 = hn::GatherIndex(di, words + 4, i0), c1 = hn::GatherIndex(di, words + 4, i1),
-             c2 = hn::GatherIndex(di, words + 4, i2);
-    const MI outside = hn::Ne(hn::And(hn::And(c0, c1), c2), zero);  // wholly outside one plane
-    const MI crossing = hn::Ne(hn::Or(hn::Or(c0, c1), c2), zero);
+    VI x0, y0, x1, y1, x2, y2;
+    Corner(di, words, hn::BitCast(di, t0), x0, y0);
+    Corner(di, words, hn::BitCast(di, t1), x1, y1);
+    Corner(di, words, hn::BitCast(di, t2), x2, y2);
+    // A vertex outside the view volume (x == kOutsideX) sends the triangle
+    // to the scalar path, which culls or clips it by its outcodes.
+    const VI outside_x = hn::Set(di, kOutsideX);
+    const MI crossing = hn::Or(hn::Or(hn::Eq(x0, outside_x), hn::Eq(x1, outside_x)), hn::Eq(x2, outside_x));
     const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
     const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
     const VI span_x = hn::Sub(hi_x, lo_x), span_y = hn::Sub(hi_y, lo_y);
     const MI near = hn::And(hn::Lt(span_x, near_limit), hn::Lt(span_y, near_limit));
     // Left to the scalar path: clipping, or too large for 32 bits.
-    const MI scalar = hn::AndNot(outside, hn::Or(crossing, hn::Not(near)));
-    const MI decide = hn::Not(hn::Or(outside, scalar));
+    const MI scalar = hn::Or(crossing, hn::Not(near));
+    const MI decide = hn::Not(scalar);
     // Area relative to vertex 0 (exact for near lanes).
     const VI area = Edge(x0, y0, x1, y1, x2, y2);
     const MI back = hn::Lt(area, zero);

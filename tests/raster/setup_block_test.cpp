@@ -1,7 +1,9 @@
 // The SIMD triangle-setup kernel against the scalar rules it must
 // reproduce, decided here one triangle at a time with the exact 64-bit edge
 // functions: culling, the pixel box, the small-triangle centre test, and
-// which triangles go back to the scalar path.
+// which triangles go back to the scalar path (those with a vertex outside
+// the view volume, whose x the vertex stage sets to kOutsideX, and those
+// too large for 32-bit edge functions).
 #include "raster/setup_block.h"
 #include "raster/transform.h"
 #include "shading/simd_level.h"
@@ -48,10 +50,14 @@ std::vector<Expected> reference(const std::vector<glm::uvec3>& tris, const std::
   std::vector<Expected> out;
   for (std::uint32_t i = 0; i < tris.size(); ++i) {
     const ScreenVertex &a = screen[tris[i].x], &b = screen[tris[i].y], &c = screen[tris[i].z];
-    if (a.outcode & b.outcode & c.outcode) continue;
+    // A vertex outside the view volume: the scalar path culls or clips.
+    if (a.outcode | b.outcode | c.outcode) {
+      out.push_back({i, true, {}});
+      continue;
+    }
     const std::int64_t span_x = std::max({a.x, b.x, c.x}) - std::min({a.x, b.x, c.x});
     const std::int64_t span_y = std::max({a.y, b.y, c.y}) - std::min({a.y, b.y, c.y});
-    if ((a.outcode | b.outcode | c.outcode) || span_x >= 128 * kSubpixel || span_y >= 128 * kSubpixel) {
+    if (span_x >= 128 * kSubpixel || span_y >= 128 * kSubpixel) {
       out.push_back({i, true, {}});
       continue;
     }
@@ -82,7 +88,7 @@ void random_mesh(unsigned seed, std::vector<glm::uvec3>& tris, std::vector<Scree
     for (int k = 0; k < 3; ++k) {
       ScreenVertex v{cx + around(rng), cy + around(rng), 0.5f, 1.0f, 0};
       if (coin(rng) < 10) v.x = v.x / kSubpixel * kSubpixel + kSubpixel / 2;  // on a centre
-      if (coin(rng) < 4) v.outcode = 1u << (coin(rng) % 6);
+      if (coin(rng) < 4) v.outcode = 1u << (coin(rng) % 6), v.x = kOutsideX;  // as the vertex stage marks it
       screen.push_back(v);
     }
     const auto base = static_cast<unsigned>(screen.size() - 3);
