@@ -34,10 +34,11 @@ SrgbCodeTable::SrgbCodeTable() {
   }
   threshold_[256] = std::numeric_limits<float>::infinity();
   int code = 0;
-  for (std::uint32_t i = 0; i < std::size(start_); ++i) {
+  for (std::uint32_t i = 0; i < std::size(ranges_); ++i) {
     const float first = std::bit_cast<float>(i << kShift);
     while (first >= threshold_[code + 1]) ++code;
-    start_[i] = code;
+    ranges_[i] = static_cast<std::uint64_t>(code) |
+                 static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(threshold_[code + 1])) << 32;
   }
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // Exact float -> 8-bit sRGB code by table. The code is a step function of
-// the linear value with steps at t_k = decode((k - 1/2) / 255), so the table
-// holds the smallest float >= t_k for every k, and a second table indexed by
-// the float's top 16 bits gives the code at the start of each of its
-// 2^16-float ranges (the largest float below 1 ends the last); no range holds more than one step (checked by the
-// tests), so one comparison finishes the lookup. That is exact where
-// computing pow in float is not, and about ten instructions per channel, so
-// the renderer can encode every pixel it shades.
+// the linear value with steps at t_k = decode((k - 1/2) / 255); the table
+// holds, for each of the 2^16-float ranges a float's top 16 bits name (the
+// largest float below 1 ends the last), the code c at the range's start and
+// the step t_(c+1) after it, as one 64-bit entry. No range holds more than
+// one step (checked by the tests), so one comparison finishes the lookup:
+// exact where computing pow in float is not, and one load and about ten
+// instructions per channel, so the renderer can encode every pixel it
+// shades.
 #include <bit>
 #include <cstdint>
 
@@ -19,21 +20,21 @@ class SrgbCodeTable {
   std::uint8_t operator()(float linear) const {
     if (!(linear > 0.0f)) return 0;  // also NaN
     if (linear >= 1.0f) return 255;
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(linear);
-    const std::int32_t code = start_[bits >> kShift];
-    return static_cast<std::uint8_t>(code + (linear >= threshold_[code + 1]));
+    const std::uint64_t entry = ranges_[std::bit_cast<std::uint32_t>(linear) >> kShift];
+    const auto code = static_cast<std::uint32_t>(entry);
+    return static_cast<std::uint8_t>(code + (linear >= std::bit_cast<float>(static_cast<std::uint32_t>(entry >> 32))));
   }
 
-  // The tables, for SIMD encoders: starts()[bits >> kShift] is the code at
-  // the start of the float's range, thresholds()[k] the smallest float whose
-  // code is k (k = 1 ... 255), thresholds()[256] = +inf.
   static constexpr int kShift = 16;
-  const std::int32_t* starts() const { return start_; }
-  const float* thresholds() const { return threshold_; }
+  // Entry of range r (SIMD encoders gather these): code in the low 32 bits,
+  // the float bits of the next step in the high 32 (+inf after code 255).
+  const std::uint64_t* ranges() const { return ranges_; }
+  // The smallest float whose code is k, k = 1 ... 255.
+  float threshold(int k) const { return threshold_[k]; }
 
  private:
-  float threshold_[257];
-  std::int32_t start_[(0x3F800000u >> kShift) + 1];  // 32-bit for SIMD gathers
+  float threshold_[257];  // [0] = 0, [256] = +inf
+  std::uint64_t ranges_[(0x3F800000u >> kShift) + 1];
 };
 
 // Built once, on first use.

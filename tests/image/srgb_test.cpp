@@ -57,7 +57,7 @@ int reference_code(float linear) {
 TEST(ImageSrgb, EightBitStepsSitExactlyWhereTheCurveCrossesHalfCodes) {
   const SrgbCodeTable& table = srgb_code_table();
   for (int k = 1; k <= 255; ++k) {
-    const float t = table.thresholds()[k];
+    const float t = table.threshold(k);
     const float below = std::nextafter(t, 0.0f);
     EXPECT_EQ(reference_code(t), k) << k;
     EXPECT_EQ(reference_code(below), k - 1) << k;
@@ -66,7 +66,7 @@ TEST(ImageSrgb, EightBitStepsSitExactlyWhereTheCurveCrossesHalfCodes) {
   }
   // Code 188 starts at decode(187.5 / 255) = ((0.7352941 + 0.055) / 1.055)^2.4
   // = 0.7490940^2.4 = 0.4999046.
-  EXPECT_NEAR(table.thresholds()[188], 0.4999046, 1e-7);
+  EXPECT_NEAR(table.threshold(188), 0.4999046, 1e-7);
 }
 
 TEST(ImageSrgb, EightBitTableHasAtMostOneStepPerRange) {
@@ -77,7 +77,7 @@ TEST(ImageSrgb, EightBitTableHasAtMostOneStepPerRange) {
     const float first = std::bit_cast<float>(r << SrgbCodeTable::kShift);
     const float last = std::bit_cast<float>(((r + 1) << SrgbCodeTable::kShift) - 1);
     ASSERT_LE(reference_code(last) - reference_code(first), 1) << first;
-    ASSERT_EQ(table.starts()[r], reference_code(first)) << first;
+    ASSERT_EQ(static_cast<int>(table.ranges()[r] & 0xFFFFFFFFu), reference_code(first)) << first;
   }
 }
 
