@@ -12,7 +12,6 @@
 
 #include "raster/tile.h"
 #include "raster/transform.h"
-#include "shading/reflection.h"
 
 #include <algorithm>
 #include <bit>
@@ -91,22 +90,6 @@ class BinReader {
   const SetupChunk& chunk_;
   std::size_t object_;
 };
-
-// Flat shading: the lecture's constant shading, one geometric normal per
-// triangle, lit at its centroid; a back face (double-sided) is lit with -n.
-// Computed only for triangles that won pixels.
-glm::vec3 light_flat(const Frame& f, const std::uint32_t (&vertex)[3], std::uint32_t material, bool back) {
-  const glm::vec3& p0 = f.world_position[vertex[0]];
-  const glm::vec3& p1 = f.world_position[vertex[1]];
-  const glm::vec3& p2 = f.world_position[vertex[2]];
-  const glm::vec3 cross = glm::cross(p1 - p0, p2 - p0);
-  const float len = glm::length(cross);
-  glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
-  if (back) n = -n;
-  const glm::vec3 centroid = (p0 + p1 + p2) / 3.0f;
-  const MaterialFrame& m = f.materials[material];
-  return shading::illuminate(m.model, m.terms, f.lights, centroid, n, glm::normalize(f.eye - centroid));
-}
 
 struct Edge {
   std::int64_t value;   // at the first pixel centre of the current row
@@ -315,7 +298,6 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[t.triangle];
       TileEntry& e = buf.entries.emplace_back();
       e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0)};
-      if (o.shading == ShadingMode::flat) e.flat_color = light_flat(frame, e.vertex, material, t.back_face);
     }
   }
 }

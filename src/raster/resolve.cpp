@@ -2,8 +2,8 @@
 // correct: screen-space barycentrics lambda_k (edge functions over 2A) are
 // weighted by 1/w_k and renormalised (BaryPlanes in tile.h); clipped triangles then map their
 // vertices' barycentrics back into the original triangle, whose vertex
-// attributes are interpolated. Flat and Gouraud pixels are finished here;
-// Phong pixels are interpolated here and lit in SIMD batches.
+// attributes are interpolated. Flat triangles and Phong pixels are lit
+// here in SIMD batches; Gouraud pixels interpolate their vertices' colours.
 #include "raster/resolve.h"
 
 #include "image/srgb_code.h"
@@ -100,6 +100,41 @@ class SrgbPixels {
   int first_[kTileSize], last_[kTileSize];  // span of shaded pixels per row
 };
 
+// Flat shading: the lecture's constant shading, one geometric normal per
+// triangle, lit at its centroid (a back face, double-sided, with -n); lit
+// here for the triangles that won pixels, in SIMD batches like Phong pixels.
+void light_flat_entries(const Frame& frame, TileBuffers& buf) {
+  PhongPoints& points = buf.phong;
+  points.count = 0;
+  const auto flush_flat = [&] {
+    if (points.count == 0) return;
+    const MaterialFrame& m = frame.materials[points.material];
+    shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points.batch(points.count));
+    for (int i = 0; i < points.count; ++i)
+      buf.entries[buf.flat_entry[i]].flat_color = {points.r[i], points.g[i], points.b[i]};
+    points.count = 0;
+  };
+  for (std::uint32_t k = 0; k < buf.entries.size(); ++k) {
+    const TileEntry& e = buf.entries[k];
+    if (e.shading != ShadingMode::flat) continue;
+    if (e.material != points.material || points.count == kTileSize * kTileSize) {
+      flush_flat();
+      points.material = e.material;
+    }
+    const glm::vec3& p0 = frame.world_position[e.vertex[0]];
+    const glm::vec3& p1 = frame.world_position[e.vertex[1]];
+    const glm::vec3& p2 = frame.world_position[e.vertex[2]];
+    const glm::vec3 cross = glm::cross(p1 - p0, p2 - p0);
+    const float len = glm::length(cross);
+    glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
+    if (e.back_face) n = -n;
+    buf.flat_entry[points.count] = k;
+    points.set(points.count++, (p0 + p1 + p2) / 3.0f, n);
+  }
+  flush_flat();
+  points.material = ~0u;
+}
+
 template <typename Pixels>
 void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
   if (points.count == 0) return;
@@ -114,6 +149,7 @@ void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels
 
 template <typename Pixels>
 void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels& out) {
+  light_flat_entries(frame, buf);
   PhongPoints& phong = buf.phong;
   phong.count = 0;
   for (int y = rect.y0; y < rect.y1; ++y) {

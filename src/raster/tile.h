@@ -29,7 +29,7 @@ struct TileEntry {
   std::uint32_t vertex[3];  // frame vertex indices of the original triangle
   const ClipBary* bary;     // nullptr if not clipped
   BaryPlanes planes;
-  glm::vec3 flat_color;     // flat shading: the triangle's one colour
+  glm::vec3 flat_color;     // flat shading: the triangle's one colour, lit by resolve_tile
 };
 
 struct TileRect {
@@ -58,6 +58,7 @@ struct TileBuffers {
   std::uint32_t id[kTileSize * kTileSize];  // index into entries
   std::vector<TileEntry> entries;
   PhongPoints phong;
+  std::uint32_t flat_entry[kTileSize * kTileSize];  // the entry each point of a flat batch lights
   float color[kTileSize * kTileSize * 3];  // shaded linear RGB, for 8-bit output
 };
 
