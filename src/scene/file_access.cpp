@@ -28,7 +28,12 @@ void check_readable_file(const std::string& path) {
 std::string read_file(const std::string& path) {
   check_readable_file(path);
   std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Sized up front: a string grown by doubling would hold up to twice a
+  // big mesh file at the peak of loading.
+  std::string bytes;
+  std::error_code ec;
+  if (const auto size = fs::file_size(path, ec); !ec) bytes.reserve(size);
+  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (in.bad()) throw Error(path + ": cannot be read: " + std::strerror(errno));
   return bytes;
 }

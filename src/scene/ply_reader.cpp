@@ -279,6 +279,9 @@ class PlyParser {
       fail_("element " + e.name + " has no integer list property vertex_indices");
     }
     reserve_for(e);
+    // At least one triangle per face (bounded by the file's size, checked
+    // above): grown by doubling, the array would reach twice a mesh's size.
+    if (!strips) out_.mesh.triangles.reserve(out_.mesh.triangles.size() + e.count);
     std::vector<std::int64_t> indices;
     for (std::uint64_t i = 0; i < e.count; ++i) {
       for (std::size_t p = 0; p < e.properties.size(); ++p) {
