@@ -22,9 +22,11 @@ struct TriangleSource {
 // Adds the bin entry `ref` to every tile the box touches.
 void bin(const TileGrid& grid, SetupChunk& chunk, const PixelBox& box, std::uint32_t ref) {
   ++chunk.binned;
-  for (int ty = box.min_y / kTileSize; ty <= box.max_y / kTileSize; ++ty)
-    for (int tx = box.min_x / kTileSize; tx <= box.max_x / kTileSize; ++tx)
-      chunk.bins[ty * grid.tiles_x + tx].push_back(ref);
+  // The box lies in the image: unsigned division by the tile size is a shift.
+  const auto tile = [](int pixel) { return static_cast<int>(static_cast<unsigned>(pixel) / kTileSize); };
+  const int tx0 = tile(box.min_x), tx1 = tile(box.max_x), ty1 = tile(box.max_y);
+  for (int ty = tile(box.min_y); ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) chunk.bins[ty * grid.tiles_x + tx].push_back(ref);
 }
 
 // Culls one projected triangle and bins it into the tiles its box touches
