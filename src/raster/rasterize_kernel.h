@@ -127,11 +127,6 @@ template <int kLog2>
 HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::int64_t (&bias)[3], int x0, int y0,
                              int y1, int width, float dz1, float dz2, const TileRect& rect, std::uint32_t id,
                              TileBuffers& buf, bool& won) {
-#if HWY_TARGET == HWY_SCALAR
-  (void)t, (void)e, (void)bias, (void)x0, (void)y0, (void)y1, (void)width, (void)dz1, (void)dz2, (void)rect, (void)id,
-      (void)buf, (void)won;
-  return false;
-#else
   const hn::ScalableTag<std::int32_t> di;
   const hn::RebindToFloat<decltype(di)> df;
   constexpr int kMaxLanes = 16;
@@ -181,7 +176,6 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
     for (int k = 0; k < 3; ++k) w[k] = hn::Add(w[k], hn::Set(di, static_cast<std::int32_t>(e[k].step_y * rows)));
   }
   return true;
-#endif
 }
 
 // Depth-tests the triangle's pixels inside the tile; returns whether it won

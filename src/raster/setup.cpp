@@ -139,10 +139,8 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
     };
     std::uint64_t local = begin;
     if (!per_triangle_material) {
-      constexpr int kSlack = 16;  // the kernel's vector stores
-      std::uint32_t offset[kSetupBlock + kSlack];
-      std::int32_t min_x[kSetupBlock + kSlack], min_y[kSetupBlock + kSlack];
-      std::int32_t max_x[kSetupBlock + kSlack], max_y[kSetupBlock + kSlack];
+      std::uint32_t offset[kSetupBlock];
+      std::int32_t min_x[kSetupBlock], min_y[kSetupBlock], max_x[kSetupBlock], max_y[kSetupBlock];
       SetupBlock block{nullptr, 0, screen, frame.width, frame.height, !src.double_sided,
                        offset, min_x, min_y, max_x, max_y, 0, 0};
       while (local < end) {

@@ -24,8 +24,8 @@ struct SetupBlock {
   bool cull_back;               // the object's material is not double-sided
   // Out: the offsets in the block of the triangles not culled, in order
   // (`kept` of them), and per offset its pixel box, min_x = kScalarPath
-  // marking a triangle left to the scalar path. Each array needs room for
-  // count + 16 entries (vector stores).
+  // marking a triangle left to the scalar path. Each array holds count
+  // entries.
   std::uint32_t* offset;
   std::int32_t *min_x, *min_y, *max_x, *max_y;
   int kept;       // offsets written

@@ -71,7 +71,8 @@ void Setup(SetupBlock& b) {
   const std::int32_t* words = reinterpret_cast<const std::int32_t*>(b.screen);
   static_assert(sizeof(ScreenVertex) == 5 * sizeof(std::int32_t));
   const VI zero = hn::Zero(di), minus_one = hn::Set(di, -1);
-  const VI one = hn::Set(di, kSubpixel), half = hn::Set(di, kSubpixel / 2);
+  const VI round_up = hn::Set(di, kSubpixel - 1), half = hn::Set(di, kSubpixel / 2);
+  const VI outside_x = hn::Set(di, kOutsideX);
   const VI last_x = hn::Set(di, b.width - 1), last_y = hn::Set(di, b.height - 1);
   const VI near_limit = hn::Set(di, 128 * kSubpixel), small_limit = hn::Set(di, 2 * kSubpixel);
   int kept = 0, i = 0;
@@ -84,7 +85,6 @@ void Setup(SetupBlock& b) {
     Corner(di, words, hn::BitCast(di, t2), x2, y2);
     // A vertex outside the view volume (x == kOutsideX) sends the triangle
     // to the scalar path, which culls or clips it by its outcodes.
-    const VI outside_x = hn::Set(di, kOutsideX);
     const MI crossing = hn::Or(hn::Or(hn::Eq(x0, outside_x), hn::Eq(x1, outside_x)), hn::Eq(x2, outside_x));
     const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
     const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
@@ -99,8 +99,8 @@ void Setup(SetupBlock& b) {
     MI keep = hn::And(decide, hn::Ne(area, zero));
     if (b.cull_back) keep = hn::AndNot(back, keep);
     // pixel_box(): centres within the bounds, clamped to the image.
-    const VI bx0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_x, half), hn::Sub(one, hn::Set(di, 1)))));
-    const VI by0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_y, half), hn::Sub(one, hn::Set(di, 1)))));
+    const VI bx0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_x, half), round_up)));
+    const VI by0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_y, half), round_up)));
     const VI bx1 = hn::Min(last_x, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, half)));
     const VI by1 = hn::Min(last_y, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_y, half)));
     keep = hn::AndNot(hn::Or(hn::Gt(bx0, bx1), hn::Gt(by0, by1)), keep);

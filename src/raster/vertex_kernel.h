@@ -57,8 +57,7 @@ HWY_INLINE void Lanes(const VertexBlock& b, const float* p, const float* n, Scre
   const V sub = hn::Set(d, float(kSubpixel));
   // Outside vertices are clipped instead; keep their values finite and
   // zero, x the marker kOutsideX.
-  const auto X = hn::IfThenElse(hn::RebindMask(di, inside), hn::NearestInt(hn::IfThenElseZero(inside, hn::Mul(wx, sub))),
-                                hn::Set(di, kOutsideX));
+  const auto X = hn::IfThenElse(hn::RebindMask(di, inside), hn::NearestInt(hn::Mul(wx, sub)), hn::Set(di, kOutsideX));
   const auto Y = hn::NearestInt(hn::IfThenElseZero(inside, hn::Mul(wy, sub)));
   alignas(64) std::int32_t xs[16], ys[16], codes[16];
   alignas(64) float zs[16], ws[16];
