@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# A compiler cache, when the machine has one, makes rebuilds in other
+# checkouts cheap; the build does not need it.
+find_program(VALGUS_CCACHE ccache)
+if(VALGUS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VALGUS_CCACHE})
+endif()
 
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
@@ -43,7 +49,10 @@ set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
 target_include_directories(valgus PUBLIC include PRIVATE src)
 target_compile_options(valgus PRIVATE -Wall -Wextra)
-target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY
+target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
+# Only the one file that needs the source path sees it, so that every other
+# object file is the same in any checkout (and a compiler cache can share it).
+set_property(SOURCE src/color/data.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   VALGUS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(valgus PUBLIC glm::glm
   PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG

@@ -9,10 +9,16 @@ packages=(
   libpng-dev libopenexr-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libhwy-dev
   libfreetype-dev fonts-dejavu-core
+  # rays and BVHs (src/trace), texture decoding, the viewer and its tests
+  libembree-dev libstb-dev libjpeg62-turbo-dev libsdl2-dev xvfb xdotool
+  # the Python module and its tests
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # fuzzing and the sanitizer build (make fuzz, .ci/run)
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 if [[ "${1:-}" == "--bench" ]]; then
   # The llvmpipe reference renderer and the plots of docs/performance.md.
-  packages+=(libegl-dev libgles-dev libgl-dev libgl1-mesa-dri libgbm-dev gnuplot-nox)
+  packages+=(libegl-dev libgles-dev libgl-dev libgl1-mesa-dri libgbm-dev gnuplot-nox povray)
 fi
 
 missing=()
