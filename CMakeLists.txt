@@ -24,12 +24,14 @@ find_package(PNG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(embree 3 REQUIRED)
 
 # The library: one folder per stage of the data flow (docs/design.md).
-# Leaves (color, geometry, shading, image) never include raster, scene or app.
+# Leaves (color, geometry, shading, image) never include raster, trace, scene or app;
+# raster and trace never include each other.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
-  src/scene/*.cpp src/raster/*.cpp)
+  src/scene/*.cpp src/raster/*.cpp src/trace/*.cpp)
 add_library(valgus STATIC ${VALGUS_SOURCES})
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
 # blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.
@@ -56,7 +58,7 @@ set_property(SOURCE src/color/data.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   VALGUS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(valgus PUBLIC glm::glm
   PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
-          OpenEXR::OpenEXR TBB::tbb Freetype::Freetype)
+          OpenEXR::OpenEXR TBB::tbb Freetype::Freetype embree)
 
 file(GLOB VALGUS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(valgus_cli ${VALGUS_APP_SOURCES})

@@ -38,6 +38,13 @@ struct Light {
   glm::vec3 attenuation{1, 0, 0};
   float exponent = 0;     // spot: max(-l.s, 0)^exponent
   float cutoff_deg = 90;  // spot: half-angle of the cone, [0, 90]
+  // Shadows (docs/design.md, "Ray tracing"): whether this light is tested
+  // for occlusion, and its size for soft shadows: a disc of `radius` facing
+  // the shaded point (point, spot), or a cone of directions of full angle
+  // `angle_deg` (directional, as the sun's 0.53 degrees). 0: a hard shadow.
+  bool shadows = false;
+  float radius = 0;
+  float angle_deg = 0;
 };
 
 struct Material {
@@ -49,6 +56,13 @@ struct Material {
   float shininess = 32;           // n
   glm::vec3 emission{0, 0, 0};    // E
   bool double_sided = false;
+  // Whitted's global terms, for the ray tracer: k_r, the colour of a perfect
+  // mirror reflection added to the local lighting, and a dielectric of index
+  // of refraction `ior` (outside: 1) through which `transmission` of the
+  // light passes, split between reflection and refraction by Fresnel.
+  glm::vec3 mirror{0, 0, 0};
+  float transmission = 0;  // [0, 1]
+  float ior = 1.5f;        // > 0
 };
 
 struct Object {

@@ -1,11 +1,14 @@
 // `valgus render INPUT [-o OUT]`: a JSON scene file or a mesh file to an
 // image. With --repeat N the scene is loaded once and rendered N times, each
 // frame running the whole pipeline; --stats-json times the frames only.
+// --renderer ray traces the same scene (docs/design.md, "Ray tracing").
 #include "app/commands.h"
+#include "app/progress_bar.h"
 
 #include <valgus/error.h>
 #include <valgus/render.h>
 #include <valgus/scene_io.h>
+#include <valgus/trace.h>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +34,12 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  std::string renderer = "raster";
+  bool shadows = false;
+  int shadow_samples = 16;
+  int spp = 1;
+  int max_depth = 8;
+  bool quiet = false;
 };
 
 double peak_rss_mb() {
@@ -59,6 +68,22 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
   return ms;
 }
 
+std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
+                                 TraceStats& stats) {
+  ProgressBar bar(!args.quiet);
+  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+  Image image;
+  std::vector<double> ms;
+  for (int i = 0; i < args.repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    tracer.render(scene, image, &stats);
+    const auto end = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  }
+  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+  return ms;
+}
+
 void run(const RenderArgs& args) {
   const std::string output =
       args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
@@ -70,8 +95,12 @@ void run(const RenderArgs& args) {
   if (args.height) scene.height = args.height;
 
   RenderStats stats;
+  TraceStats rays;
   std::vector<double> ms;
-  if (linear) {
+  const bool ray = args.renderer == "ray";
+  if (ray) {
+    ms = trace_frames(args, scene, output, rays);
+  } else if (linear) {
     Image image;
     ms = render_frames(args, scene, output, image, stats);
   } else {
@@ -85,13 +114,21 @@ void run(const RenderArgs& args) {
     const std::size_t n = sorted.size();
     const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
     // ordered_json: the keys in the order issue 2 gives them.
-    const nlohmann::ordered_json line = {{"frames", n},
-                                         {"median_ms", median},
-                                         {"min_ms", sorted.front()},
-                                         {"triangles", stats.triangles_in},
-                                         {"width", scene.width},
-                                         {"height", scene.height},
-                                         {"peak_rss_mb", peak_rss_mb()}};
+    nlohmann::ordered_json line = {{"frames", n},
+                                   {"median_ms", median},
+                                   {"min_ms", sorted.front()},
+                                   {"triangles", stats.triangles_in},
+                                   {"width", scene.width},
+                                   {"height", scene.height},
+                                   {"peak_rss_mb", peak_rss_mb()}};
+    if (ray) {
+      std::uint64_t triangles = 0;
+      for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
+      line["triangles"] = triangles;
+      line["camera_rays"] = rays.camera_rays;
+      line["secondary_rays"] = rays.secondary_rays;
+      line["shadow_rays"] = rays.shadow_rays;
+    }
     std::printf("%s\n", line.dump().c_str());
   }
 }
@@ -109,6 +146,16 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
+      ->check(CLI::IsMember({"raster", "ray"}));
+  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
+      ->check(CLI::Range(0, kMaxTraceDepth));
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->callback([args] { run(*args); });
 }
 

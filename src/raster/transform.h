@@ -1,8 +1,8 @@
 #pragma once
-// Camera and viewport conventions (docs/design.md): OpenGL's. The view matrix
-// is lookAt (right-handed, camera looks down -Z), the projection maps the
-// view frustum to clip space with -w <= z <= w, and the viewport puts pixel
+// Viewport conventions (docs/design.md): OpenGL's. The camera matrices are
+// geometry/camera.h's, shared with the ray tracer; the viewport puts pixel
 // (i, j)'s centre at (i + 0.5, j + 0.5) with row 0 at the top of the image.
+#include "geometry/camera.h"
 #include "raster/raster_triangle.h"
 
 #include <valgus/scene.h>
@@ -15,12 +15,6 @@
 #include <cstdint>
 
 namespace valgus::raster {
-
-inline glm::mat4 view_matrix(const Camera& c) { return glm::lookAt(c.eye, c.target, c.up); }
-
-inline glm::mat4 projection_matrix(const Camera& c, int width, int height) {
-  return glm::perspective(glm::radians(c.fov_y_deg), float(width) / float(height), c.near, c.far);
-}
 
 // NDC -> window coordinates in pixels (y down, row 0 at the top); depth maps
 // [-1, 1] to [0, 1] as glDepthRange(0, 1) does.

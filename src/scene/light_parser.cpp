@@ -7,6 +7,14 @@ namespace valgus::scene_parts {
 using scene_values::color;
 using scene_values::direction;
 
+namespace {
+
+void parse_shadow(const json::Object& obj, Light& light) {
+  if (auto n = obj.get("shadows")) light.shadows = n->boolean();
+}
+
+}  // namespace
+
 Light parse_light(const json::Node& node) {
   const std::optional<json::Node> type = node.member("type");
   if (!type) node.fail("missing required key \"type\"");
@@ -16,9 +24,11 @@ Light parse_light(const json::Node& node) {
   // mistake worth reporting, not a value to ignore.
   if (name == "directional") {
     light.type = LightType::directional;
-    const json::Object obj(node, {"type", "direction", "color"}, "for a directional light");
+    const json::Object obj(node, {"type", "direction", "color", "shadows", "angle"}, "for a directional light");
     light.direction = direction(obj.required("direction"));
     if (auto n = obj.get("color")) light.color = color(*n);
+    parse_shadow(obj, light);
+    if (auto n = obj.get("angle")) light.angle_deg = scene_values::in_range(*n, 0, 90, false);
     return light;
   }
   if (name != "point" && name != "spot") {
@@ -27,8 +37,9 @@ Light parse_light(const json::Node& node) {
   const bool spot = name == "spot";
   light.type = spot ? LightType::spot : LightType::point;
   const json::Object obj = spot ? json::Object(node, {"type", "position", "direction", "color", "attenuation",
-                                                      "exponent", "cutoff"}, "for a spot light")
-                                : json::Object(node, {"type", "position", "color", "attenuation"},
+                                                      "exponent", "cutoff", "shadows", "radius"},
+                                                      "for a spot light")
+                                : json::Object(node, {"type", "position", "color", "attenuation", "shadows", "radius"},
                                                "for a point light");
   light.position = obj.required("position").vec3();
   if (auto n = obj.get("color")) light.color = color(*n);
@@ -40,6 +51,8 @@ Light parse_light(const json::Node& node) {
     if (c == glm::vec3(0)) n->fail("at least one attenuation coefficient must be > 0");
     light.attenuation = c;
   }
+  parse_shadow(obj, light);
+  if (auto n = obj.get("radius")) light.radius = scene_values::non_negative(*n);
   if (spot) {
     light.direction = direction(obj.required("direction"));
     if (auto n = obj.get("exponent")) light.exponent = scene_values::non_negative(*n);

@@ -8,7 +8,7 @@ using scene_values::color;
 
 Material parse_material(const json::Node& node, const std::string& name) {
   const json::Object obj(node, {"model", "ambient", "diffuse", "specular", "shininess", "emission",
-                                "double_sided"});
+                                "double_sided", "mirror", "transmission", "ior"});
   Material m;
   m.name = name;
   if (auto n = obj.get("model")) m.model = scene_values::reflection_model(*n);
@@ -18,6 +18,12 @@ Material parse_material(const json::Node& node, const std::string& name) {
   if (auto n = obj.get("shininess")) m.shininess = scene_values::non_negative(*n);
   if (auto n = obj.get("emission")) m.emission = color(*n);
   if (auto n = obj.get("double_sided")) m.double_sided = n->boolean();
+  if (auto n = obj.get("mirror")) m.mirror = color(*n);
+  if (auto n = obj.get("transmission")) m.transmission = scene_values::in_range(*n, 0, 1, false);
+  if (auto n = obj.get("ior")) {
+    m.ior = n->number();
+    if (!(m.ior > 0)) n->fail("index of refraction must be > 0, got " + scene_values::format(m.ior));
+  }
   return m;
 }
 

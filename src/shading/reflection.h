@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <type_traits>
 
 namespace valgus::shading {
 
@@ -47,25 +48,42 @@ inline float specular_term(const glm::vec3& n, const glm::vec3& l, const glm::ve
 }
 
 // p: the point, n: unit normal, v: unit vector towards the eye.
-template <ReflectionModel Model>
+// visibility(i, incidence) -> float: the fraction in [0, 1] of light i that
+// reaches p (shadows; 1 when nothing is in the way). It is asked only about
+// lights that would light p, so a renderer traces no shadow ray for a light
+// behind the surface or outside its cone.
+template <ReflectionModel Model, typename Visibility>
 inline glm::vec3 illuminate(const SurfaceTerms& s, std::span<const PreparedLight> lights, const glm::vec3& p,
-                            const glm::vec3& n, const glm::vec3& v) {
+                            const glm::vec3& n, const glm::vec3& v, Visibility&& visibility) {
   glm::vec3 I = s.base;
-  for (const PreparedLight& light : lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const PreparedLight& light = lights[i];
     const Incidence in = incidence(light, p);
     if (in.scale <= 0.0f) continue;
     const float n_dot_l = glm::dot(n, in.l);
     if (n_dot_l <= 0.0f) continue;  // both diffuse and specular vanish
+    const float seen = visibility(i, in);
+    if (seen <= 0.0f) continue;
     const float spec = specular_term<Model>(n, in.l, v, n_dot_l, s.n);
-    I += in.scale * light.L * (s.k_d * n_dot_l + s.k_s * spec);
+    I += seen * in.scale * light.L * (s.k_d * n_dot_l + s.k_s * spec);
   }
   return I;
 }
 
+inline constexpr auto all_visible = [](std::size_t, const Incidence&) { return 1.0f; };
+
+template <ReflectionModel Model>
+inline glm::vec3 illuminate(const SurfaceTerms& s, std::span<const PreparedLight> lights, const glm::vec3& p,
+                            const glm::vec3& n, const glm::vec3& v) {
+  return illuminate<Model>(s, lights, p, n, v, all_visible);
+}
+
+template <typename Visibility = std::remove_cvref_t<decltype(all_visible)>>
 inline glm::vec3 illuminate(ReflectionModel model, const SurfaceTerms& s, std::span<const PreparedLight> lights,
-                            const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) {
-  return model == ReflectionModel::phong ? illuminate<ReflectionModel::phong>(s, lights, p, n, v)
-                                         : illuminate<ReflectionModel::blinn_phong>(s, lights, p, n, v);
+                            const glm::vec3& p, const glm::vec3& n, const glm::vec3& v,
+                            const Visibility& visibility = all_visible) {
+  return model == ReflectionModel::phong ? illuminate<ReflectionModel::phong>(s, lights, p, n, v, visibility)
+                                         : illuminate<ReflectionModel::blinn_phong>(s, lights, p, n, v, visibility);
 }
 
 }  // namespace valgus::shading

@@ -1,0 +1,181 @@
+#include "trace/embree_scene.h"
+
+#include <valgus/error.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace valgus::trace {
+namespace {
+
+// Embree's filter: rejects hits on back faces of materials that cull them.
+// For an instanced mesh the ray and Ng are in object space, where a
+// mirroring transform (det M < 0) reverses the sign of dot(Ng, dir).
+void cull_back_faces(const RTCFilterFunctionNArguments* args) {
+  const auto& scene = *static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const unsigned inst = args->context->instID[0];
+    const std::uint32_t id = inst != RTC_INVALID_GEOMETRY_ID ? inst : RTCHitN_geomID(args->hit, args->N, i);
+    const TraceObject& o = scene.objects()[id];
+    const std::uint32_t triangle = RTCHitN_primID(args->hit, args->N, i);
+    if (scene.shows_back(scene.material_of(o, triangle))) continue;
+    const float facing = RTCHitN_Ng_x(args->hit, args->N, i) * RTCRayN_dir_x(args->ray, args->N, i) +
+                         RTCHitN_Ng_y(args->hit, args->N, i) * RTCRayN_dir_y(args->ray, args->N, i) +
+                         RTCHitN_Ng_z(args->hit, args->N, i) * RTCRayN_dir_z(args->ray, args->N, i);
+    // Counter-clockwise front faces have Ng towards the viewer: dot < 0.
+    const bool back = o.mirrored ? facing < 0 : facing >= 0;
+    if (back) args->valid[i] = 0;
+  }
+}
+
+void check(RTCDevice device, const char* what) {
+  const RTCError e = rtcGetDeviceError(device);
+  if (e != RTC_ERROR_NONE) throw Error(std::string("Embree: ") + what + " failed (error " + std::to_string(int(e)) + ")");
+}
+
+// A triangle geometry over `positions` transformed by `m` (identity: object space).
+RTCGeometry triangles(RTCDevice device, const Mesh& mesh, const glm::mat4& m, EmbreeScene* user) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Embree's own buffers: aligned and padded as its SIMD loads need.
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), mesh.positions.size()));
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3 p = glm::vec3(m * glm::vec4(mesh.positions[i], 1.0f));
+    v[3 * i] = p.x, v[3 * i + 1] = p.y, v[3 * i + 2] = p.z;
+  }
+  auto* t = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                3 * sizeof(std::uint32_t), mesh.triangles.size()));
+  std::copy_n(&mesh.triangles[0].x, 3 * mesh.triangles.size(), t);
+  rtcSetGeometryUserData(g, user);
+  rtcSetGeometryIntersectFilterFunction(g, cull_back_faces);
+  rtcSetGeometryOccludedFilterFunction(g, cull_back_faces);
+  rtcCommitGeometry(g);
+  return g;
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene() {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw Error("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+}
+
+EmbreeScene::~EmbreeScene() {
+  release();
+  rtcReleaseDevice(device_);
+}
+
+void EmbreeScene::release() {
+  if (scene_) rtcReleaseScene(scene_);
+  scene_ = nullptr;
+  for (RTCScene s : prototypes_) rtcReleaseScene(s);
+  prototypes_.clear();
+}
+
+bool EmbreeScene::update(const Scene& scene) {
+  std::vector<Key> keys;
+  keys.reserve(scene.objects.size());
+  for (const Object& o : scene.objects) {
+    const Mesh& m = scene.meshes[o.mesh];
+    keys.push_back({m.positions.data(), m.positions.size(), m.triangles.data(), m.triangles.size(), o.model,
+                    o.material});
+  }
+  std::vector<std::uint8_t> sides;
+  for (const Material& m : scene.materials) sides.push_back(m.double_sided || m.transmission > 0);
+  if (sides.empty()) sides.push_back(0);  // the default material
+  if (scene_ && keys == keys_ && sides == key_sides_) {
+    for (std::size_t i = 0; i < objects_.size(); ++i) objects_[i].mesh = &scene.meshes[scene.objects[i].mesh];
+    for (std::size_t i = 0; i < objects_.size(); ++i) objects_[i].shading = scene.objects[i].shading;
+    return false;
+  }
+  keys_ = std::move(keys);
+  key_sides_ = sides;
+  shows_back_ = std::move(sides);
+  build(scene);
+  return true;
+}
+
+void EmbreeScene::build(const Scene& scene) {
+  release();
+  objects_.clear();
+  std::vector<int> users(scene.meshes.size(), 0);
+  for (const Object& o : scene.objects) ++users[o.mesh];
+  std::vector<RTCScene> prototype(scene.meshes.size(), nullptr);
+  scene_ = rtcNewScene(device_);
+  for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const Mesh& mesh = scene.meshes[o.mesh];
+    objects_.push_back({&mesh, o.model, glm::inverseTranspose(glm::mat3(o.model)), o.material, o.shading,
+                        glm::determinant(glm::mat3(o.model)) < 0});
+  }
+  for (std::uint32_t i = 0; i < scene.objects.size(); ++i) {
+    const Object& o = scene.objects[i];
+    const Mesh& mesh = scene.meshes[o.mesh];
+    if (mesh.triangles.empty()) continue;
+    RTCGeometry g;
+    if (users[o.mesh] == 1) {
+      g = triangles(device_, mesh, o.model, this);
+    } else {
+      if (!prototype[o.mesh]) {
+        RTCScene s = rtcNewScene(device_);
+        RTCGeometry t = triangles(device_, mesh, glm::mat4(1.0f), this);
+        rtcAttachGeometry(s, t);
+        rtcReleaseGeometry(t);
+        rtcCommitScene(s);
+        prototype[o.mesh] = s;
+        prototypes_.push_back(s);
+      }
+      g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+      rtcSetGeometryInstancedScene(g, prototype[o.mesh]);
+      rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &o.model[0][0]);
+      rtcCommitGeometry(g);
+    }
+    rtcAttachGeometryByID(scene_, g, i);
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(scene_);
+  check(device_, "building the scene");
+  RTCBounds b;
+  rtcGetSceneBounds(scene_, &b);
+  extent_ = 0;
+  if (b.lower_x <= b.upper_x)
+    for (float c : {b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z}) extent_ = std::max(extent_, std::abs(c));
+}
+
+bool EmbreeScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, RayHit& hit) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
+  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
+  rh.ray.tnear = tnear, rh.ray.tfar = tfar;
+  rh.ray.time = 0, rh.ray.mask = ~0u, rh.ray.id = 0, rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &context, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+  hit.object = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
+  hit.triangle = rh.hit.primID;
+  hit.u = rh.hit.u, hit.v = rh.hit.v;
+  hit.t = rh.ray.tfar;
+  return true;
+}
+
+bool EmbreeScene::occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
+  ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
+  ray.tnear = tnear, ray.tfar = tfar;
+  ray.time = 0, ray.mask = ~0u, ray.id = 0, ray.flags = 0;
+  rtcOccluded1(scene_, &context, &ray);
+  return ray.tfar == -std::numeric_limits<float>::infinity();
+}
+
+}  // namespace valgus::trace

@@ -1,0 +1,87 @@
+#pragma once
+// One Embree scene built from a valgus::Scene. A mesh used by one object is
+// given to Embree in world space; a mesh used by several objects becomes one
+// Embree scene in object space, placed by one instance per object
+// (RTC_GEOMETRY_TYPE_INSTANCE), so that its BVH is built and stored once.
+// Either way the top-level geometry ID of an object is its index in
+// Scene::objects. Back faces are culled as the rasterizer culls them, in an
+// Embree filter function, for every ray: what the camera cannot see from a
+// point, a shadow ray cannot hit either.
+#include <valgus/scene.h>
+
+#include <embree3/rtcore.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace valgus::trace {
+
+// What the ray tracer needs of an object, per frame.
+struct TraceObject {
+  const Mesh* mesh;
+  glm::mat4 model;
+  glm::mat3 normal_matrix;  // inverse transpose of M's 3x3
+  std::uint32_t material;   // unless the mesh has per-triangle materials
+  ShadingMode shading;
+  bool mirrored;            // det M < 0: object-space winding is reversed in the world
+};
+
+struct RayHit {
+  std::uint32_t object, triangle;
+  float u, v;  // Embree's barycentrics: p = (1 - u - v) p0 + u p1 + v p2
+  float t;
+};
+
+class EmbreeScene {
+ public:
+  EmbreeScene();
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // Builds the Embree scene, unless `scene` has the same geometry as last time.
+  // Returns true if it rebuilt.
+  bool update(const Scene& scene);
+
+  const std::vector<TraceObject>& objects() const { return objects_; }
+  std::uint32_t material_of(const TraceObject& o, std::uint32_t triangle) const {
+    return o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[triangle];
+  }
+  // Back faces of double-sided materials are seen (with -n), and those of
+  // transmissive ones (a refracted ray must find its way out).
+  bool shows_back(std::uint32_t material) const { return shows_back_[material] != 0; }
+  // The largest coordinate magnitude of the scene's bounds.
+  float extent() const { return extent_; }
+
+  // Nearest hit along org + t dir, t in (tnear, tfar).
+  bool intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, RayHit& hit) const;
+  bool occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const;
+  RTCScene handle() const { return scene_; }
+
+ private:
+  void build(const Scene& scene);
+  void release();
+
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+  std::vector<RTCScene> prototypes_;  // per shared mesh
+  std::vector<TraceObject> objects_;
+  std::vector<std::uint8_t> shows_back_;
+  float extent_ = 1;
+  // What the current Embree scene was built from.
+  struct Key {
+    const void* positions;
+    std::size_t vertices;
+    const void* triangles;
+    std::size_t triangle_count;
+    glm::mat4 model;
+    std::uint32_t material;
+    bool operator==(const Key&) const = default;
+  };
+  std::vector<Key> keys_;
+  std::vector<std::uint8_t> key_sides_;
+};
+
+}  // namespace valgus::trace

@@ -1,0 +1,56 @@
+#pragma once
+// Whitted's (1980) recursion: the radiance along a ray is the local
+// lighting at the nearest hit (the shading sum, each light scaled by its
+// visibility) plus k_r times the radiance along the mirror direction plus,
+// for a dielectric, transmission times the Fresnel split of the reflected
+// and refracted radiance; a ray that hits nothing returns the background.
+// Bounces stop after max_depth secondary rays.
+#include "shading/light.h"
+#include "shading/reflection.h"
+#include "trace/embree_scene.h"
+#include "trace/sampling.h"
+#include "trace/shadow_rays.h"
+
+#include <valgus/scene.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace valgus::trace {
+
+struct TraceMaterial {
+  shading::SurfaceTerms terms;
+  ReflectionModel model;
+  glm::vec3 mirror;  // k_r
+  float transmission;
+  float ior;
+};
+
+std::vector<TraceMaterial> trace_materials(const Scene& scene);
+
+struct RayCounts {
+  std::uint64_t camera = 0, secondary = 0, shadow = 0;
+};
+
+class Whitted {
+ public:
+  Whitted(const EmbreeScene& scene, const std::vector<TraceMaterial>& materials,
+          std::span<const shading::PreparedLight> lights, const ShadowRays& shadows, const glm::vec3& background,
+          int max_depth)
+      : scene_(scene), materials_(materials), lights_(lights), shadows_(shadows), background_(background),
+        max_depth_(max_depth) {}
+
+  // dir need not be unit; t in (tnear, tfar).
+  glm::vec3 radiance(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int depth, SampleKey key,
+                     RayCounts& counts) const;
+
+ private:
+  const EmbreeScene& scene_;
+  const std::vector<TraceMaterial>& materials_;
+  std::span<const shading::PreparedLight> lights_;
+  const ShadowRays& shadows_;
+  glm::vec3 background_;
+  int max_depth_;
+};
+
+}  // namespace valgus::trace

@@ -1,0 +1,50 @@
+// With shadows and reflections off, the ray tracer must draw what the
+// rasterizer draws: same camera, same pixel centres, same normals, same
+// lighting code. Every example scene, with every object forced to Phong
+// shading, is rendered by both; the rasterizer's image is the reference
+// and the ray-traced one must match it to >= 45 dB PSNR on the 8-bit sRGB
+// codes a PNG would hold (issue 12). Only silhouette pixels within the
+// rasterizer's 1/256-pixel vertex snapping of an edge may differ.
+#include <valgus/image.h>
+#include <valgus/render.h>
+#include <valgus/scene_io.h>
+#include <valgus/trace.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace valgus {
+namespace {
+
+double psnr_8bit(const Image& a, const Image& b) {
+  const SrgbImage ca = to_srgb(a), cb = to_srgb(b);
+  double sum = 0;
+  for (std::size_t i = 0; i < ca.rgb.size(); ++i) {
+    const double d = double(ca.rgb[i]) - double(cb.rgb[i]);
+    sum += d * d;
+  }
+  const double mse = sum / double(ca.rgb.size());
+  return mse == 0 ? INFINITY : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
+TEST(TraceMatchesRaster, EveryExampleInPhongMode) {
+  int examples = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(VALGUS_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".json") continue;
+    ++examples;
+    Scene scene = load_scene(entry.path().string());
+    for (Object& o : scene.objects) o.shading = ShadingMode::phong;
+    const Image raster = render(scene);
+    Image ray;
+    RayTracer(TraceOptions{}).render(scene, ray);
+    const double db = psnr_8bit(raster, ray);
+    std::printf("%-20s %.1f dB\n", entry.path().filename().c_str(), db);
+    EXPECT_GE(db, 45.0) << entry.path();
+  }
+  EXPECT_GE(examples, 9);
+}
+
+}  // namespace
+}  // namespace valgus
