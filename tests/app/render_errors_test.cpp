@@ -500,7 +500,14 @@ INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderMisuse,
                                            Misuse{"WidthAbsurd", "scene.json --width 16385", "--width"},
                                            Misuse{"HeightAbsurd", "scene.json --height 1000000", "--height"},
                                            Misuse{"WidthFraction", "scene.json --width 64.5", "--width"},
-                                           Misuse{"TwoInputs", "scene.json scene.json", "scene.json"}),
+                                           Misuse{"TwoInputs", "scene.json scene.json", "scene.json"},
+                                           Misuse{"RendererUnknown", "scene.json --renderer path", "--renderer"},
+                                           Misuse{"SppZero", "scene.json --renderer ray --spp 0", "--spp"},
+                                           Misuse{"MaxDepthOverCap", "scene.json --renderer ray --max-depth 65",
+                                                  "--max-depth"},
+                                           Misuse{"MaxDepthNegative", "scene.json --max-depth -1", "--max-depth"},
+                                           Misuse{"ShadowSamplesZero", "scene.json --shadow-samples 0",
+                                                  "--shadow-samples"}),
                          [](const auto& info) { return info.param.name; });
 
 TEST(AppRenderMisuseOutput, OutputFlagWithoutValue) {

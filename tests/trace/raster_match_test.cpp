@@ -35,7 +35,10 @@ TEST(TraceMatchesRaster, EveryExampleInPhongMode) {
     if (entry.path().extension() != ".json") continue;
     ++examples;
     Scene scene = load_scene(entry.path().string());
+    // Phong everywhere; no shadows, mirrors or glass, which the rasterizer lacks.
     for (Object& o : scene.objects) o.shading = ShadingMode::phong;
+    for (Light& l : scene.lights) l.shadows = false;
+    for (Material& m : scene.materials) m.mirror = glm::vec3(0), m.transmission = 0;
     const Image raster = render(scene);
     Image ray;
     RayTracer(TraceOptions{}).render(scene, ray);

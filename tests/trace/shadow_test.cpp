@@ -1,0 +1,148 @@
+// Shadows of the ray tracer against their closed forms. A sphere of radius r
+// at c floats over the plane z = 0, seen from (0, 0, 1) with fov_y = 90
+// degrees, so pixel centre (i + 1/2, j + 1/2) of a W x W image sees the plane
+// point q = (2 (i + 1/2) / W - 1, 1 - 2 (j + 1/2) / W, 0). A point q is in the
+// shadow of a directional light (l towards it) exactly when the line q + s l
+// passes within r of c: |c - q|^2 - ((c - q).l)^2 < r^2 (the projected disc,
+// an ellipse on the plane). A light of full angle alpha hides all of itself
+// from q when angle(l, c - q) + alpha/2 <= asin(r / |c - q|) and none of it
+// when angle(l, c - q) - alpha/2 >= asin(r / |c - q|).
+#include "trace/trace_scene.h"
+
+#include <valgus/trace.h>
+
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace valgus {
+namespace {
+
+using glm::dvec3;
+
+constexpr int kSize = 256;
+const dvec3 kCentre(-0.6, 0.0, 0.3);
+constexpr double kRadius = 0.15;
+const dvec3 kTravel = glm::normalize(dvec3(1, 0, -1));  // the light's direction
+constexpr float kAmbient = 0.05f, kDiffuse = 0.8f;
+
+Scene sphere_over_plane(float angle_deg) {
+  Scene s;
+  s.width = s.height = kSize;
+  s.camera.eye = {0, 0, 1};
+  s.camera.target = {0, 0, 0};
+  s.camera.fov_y_deg = 90;
+  s.camera.near = 0.1f;
+  s.camera.far = 10;
+  s.ambient = glm::vec3(kAmbient);
+  Material white;
+  white.ambient = glm::vec3(1);
+  white.diffuse = glm::vec3(kDiffuse);
+  const std::uint32_t plane = testing::add_material(s, white);
+  Mesh quad;
+  quad.positions = {{-1.5f, -1.5f, 0}, {1.5f, -1.5f, 0}, {1.5f, 1.5f, 0}, {-1.5f, 1.5f, 0}};
+  quad.normals.assign(4, {0, 0, 1});
+  quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+  testing::add_object(s, quad, plane);
+  const glm::mat4 m = glm::scale(glm::translate(glm::mat4(1), glm::vec3(kCentre)), glm::vec3(float(kRadius)));
+  testing::add_object(s, testing::uv_sphere(128), testing::add_material(s, testing::emitting({0.3f, 0.2f, 0.1f})), m);
+  Light sun;
+  sun.direction = glm::vec3(kTravel);
+  sun.shadows = true;
+  sun.angle_deg = angle_deg;
+  s.lights.push_back(sun);
+  return s;
+}
+
+dvec3 plane_point(double x, double y) { return {2 * x / kSize - 1, 1 - 2 * y / kSize, 0}; }
+
+// Does the camera ray through (x, y) meet the sphere (slightly enlarged)?
+bool sees_sphere(double x, double y) {
+  const dvec3 eye(0, 0, 1), d = glm::normalize(plane_point(x, y) - eye), oc = eye - kCentre;
+  const double b = glm::dot(oc, d), c = glm::dot(oc, oc) - 1.1 * 1.1 * kRadius * kRadius;
+  return b * b - c >= 0;
+}
+
+// -1: the sun is wholly hidden from q, +1: wholly visible, 0: partly.
+int sun_visibility(const dvec3& q, double angle_deg) {
+  const dvec3 l = -kTravel, to_c = kCentre - q;
+  const double dist = glm::length(to_c);
+  const double gamma = std::acos(std::clamp(glm::dot(l, to_c) / dist, -1.0, 1.0));
+  const double beta = std::asin(kRadius / dist), half = glm::radians(angle_deg) / 2;
+  if (gamma + half <= beta) return -1;
+  if (gamma - half >= beta) return 1;
+  return 0;
+}
+
+// The classification of the whole pixel: the same at its four corners, or 0.
+int pixel_class(int i, int j, double angle_deg) {
+  int first = 2;
+  for (double dx : {0.0, 1.0})
+    for (double dy : {0.0, 1.0}) {
+      const int c = sun_visibility(plane_point(i + dx, j + dy), angle_deg);
+      if (first == 2) first = c;
+      if (c != first) return 0;
+    }
+  return first;
+}
+
+TEST(TraceShadows, HardShadowIsTheProjectedEllipse) {
+  const Scene scene = sphere_over_plane(0);
+  Image shadowed, plain;
+  RayTracer(TraceOptions{}).render(scene, shadowed);
+  Scene unshadowed = scene;
+  unshadowed.lights[0].shadows = false;
+  RayTracer(TraceOptions{}).render(unshadowed, plain);
+  const float lit = kAmbient + kDiffuse * float(std::sqrt(0.5));
+  int inside = 0, outside = 0;
+  for (int j = 0; j < kSize; ++j)
+    for (int i = 0; i < kSize; ++i) {
+      if (sees_sphere(i + 0.5, j + 0.5)) continue;
+      const int c = pixel_class(i, j, 0);
+      if (c == -1) {
+        ++inside;
+        EXPECT_NEAR(shadowed.at(i, j).x, kAmbient, 1e-6) << "lit pixel inside the shadow: " << i << "," << j;
+      } else if (c == 1) {
+        ++outside;
+        // No acne, no leak: exactly the unshadowed colour, the plane's lit value.
+        ASSERT_EQ(shadowed.at(i, j), plain.at(i, j)) << "dark pixel outside the shadow: " << i << "," << j;
+        EXPECT_NEAR(plain.at(i, j).x, lit, 1e-5) << i << "," << j;
+      }
+    }
+  // The ellipse has semi-axes r / cos 45 and r: pi r^2 sqrt 2 of plane, (W/2)^2 pixels per unit area.
+  const double area_px = 3.14159265 * kRadius * kRadius * std::sqrt(2.0) * (kSize / 2.0) * (kSize / 2.0);
+  EXPECT_GT(inside, 0.9 * area_px);
+  EXPECT_GT(outside, kSize * kSize / 2);
+}
+
+TEST(TraceShadows, SoftShadowHasUmbraAndPenumbraWhereTheyBelong) {
+  const double angle = 8;
+  const Scene scene = sphere_over_plane(float(angle));
+  Image image;
+  TraceOptions options;
+  options.shadow_samples = 16;
+  RayTracer(options).render(scene, image);
+  const float lit = kAmbient + kDiffuse * float(std::sqrt(0.5));
+  int umbra = 0, penumbra_between = 0;
+  for (int j = 0; j < kSize; ++j)
+    for (int i = 0; i < kSize; ++i) {
+      if (sees_sphere(i + 0.5, j + 0.5)) continue;
+      const float v = image.at(i, j).x;
+      const int c = pixel_class(i, j, angle);
+      if (c == -1) {
+        ++umbra;
+        EXPECT_NEAR(v, kAmbient, 1e-6) << i << "," << j;
+      }
+      if (c == 1) EXPECT_NEAR(v, lit, 1e-5) << i << "," << j;
+      if (c == 0 && sun_visibility(plane_point(i + 0.5, j + 0.5), angle) == 0)
+        penumbra_between += v > kAmbient + 0.01f && v < lit - 0.01f;
+    }
+  EXPECT_GT(umbra, 100);
+  EXPECT_GT(penumbra_between, 100);
+}
+
+}  // namespace
+}  // namespace valgus
