@@ -19,6 +19,20 @@ enum class NormalWeighting {
 struct Mesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;  // one per position, unit length
+  // Optional per-vertex attributes: each is either empty (the mesh has none)
+  // or holds exactly one entry per position.
+  // Texture coordinates of sets 0 and 1 (glTF TEXCOORD_0/_1, OBJ `vt`), in
+  // glTF's convention: (0, 0) is the first texel of the image's first (top)
+  // row, u grows to the right, v downwards.
+  std::vector<glm::vec2> uv0, uv1;
+  // Tangent frame for normal maps: xyz = unit tangent t along +u, orthogonal
+  // to the normal; w = handedness ±1, so that the bitangent is
+  // b = w * cross(n, t) (glTF TANGENT, MikkTSpace). Filled from the file or
+  // by compute_vertex_tangents from uv0.
+  std::vector<glm::vec4> tangents;
+  // Linear RGBA vertex colours (glTF COLOR_0, PLY red/green/blue/alpha),
+  // multiplied into the base colour; alpha is 1 where the file gives none.
+  std::vector<glm::vec4> colors;
   std::vector<glm::uvec3> triangles;
   // Index into the scene's materials for each triangle, or empty when the
   // whole mesh uses its object's material.

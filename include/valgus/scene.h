@@ -4,6 +4,7 @@
 // linear RGB, angles in degrees in files and radians nowhere in this struct
 // except where named *_rad.
 #include <valgus/mesh.h>
+#include <valgus/texture.h>
 
 #include <glm/glm.hpp>
 
@@ -67,6 +68,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Material> materials;
   std::vector<Mesh> meshes;
+  std::vector<Texture> textures;  // TextureRef::index points here
   std::vector<Object> objects;
 };
 

@@ -20,6 +20,11 @@ struct MeshFile {
   // has a material from the file.
   Mesh mesh;
   std::vector<Material> materials;
+  // Parallel to `materials`: each material's texture references, whose
+  // indices point into `textures` (offset them when the file joins a scene,
+  // as for materials). Empty when the file references no textures.
+  std::vector<MaterialTextures> material_textures;
+  std::vector<Texture> textures;
   std::vector<Light> lights;  // glTF KHR_lights_punctual, in world space
 };
 
