@@ -58,11 +58,32 @@ struct Object {
   glm::mat4 model{1.0f};       // M = T * Rz * Ry * Rx * S
 };
 
+// A camera that moves with the frame number (`render --frames A:B`;
+// camera_at_frame in valgus/camera_path.h, docs/scene-format.md "animation").
+struct CameraKey {
+  int frame = 0;
+  Camera camera;
+};
+
+struct CameraAnimation {
+  enum class Kind { none, turntable, keys };
+  Kind kind = Kind::none;
+  // turntable: the whole camera (eye, target, up) turns about the line
+  // through `center` along `axis` (unit), right-handed, by frame * degrees.
+  glm::vec3 axis{0, 1, 0};
+  glm::vec3 center{0, 0, 0};
+  float degrees_per_frame = 0;
+  // keys: frames strictly increasing; in between, eye, target, up and fov_y
+  // are interpolated linearly; outside, the nearest key is held.
+  std::vector<CameraKey> keys;
+};
+
 struct Scene {
   int width = 640;
   int height = 480;
   glm::vec3 background{0, 0, 0};
   Camera camera;
+  CameraAnimation camera_animation;
   glm::vec3 ambient{0, 0, 0};  // A
   std::vector<Light> lights;
   std::vector<Material> materials;

@@ -1,8 +1,12 @@
 // `valgus render INPUT [-o OUT]`: a JSON scene file or a mesh file to an
 // image. With --repeat N the scene is loaded once and rendered N times, each
 // frame running the whole pipeline; --stats-json times the frames only.
+// With --frames A:B the scene's animated camera is rendered at frames A to B
+// (inclusive), one numbered file each (-o out_%04d.png).
 #include "app/commands.h"
+#include "app/frame_range.h"
 
+#include <valgus/camera_path.h>
 #include <valgus/error.h>
 #include <valgus/render.h>
 #include <valgus/scene_io.h>
@@ -31,6 +35,7 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  std::string frames;  // "A:B", empty for a still
 };
 
 double peak_rss_mb() {
@@ -60,8 +65,18 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
 }
 
 void run(const RenderArgs& args) {
-  const std::string output =
-      args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
+  const std::string stem = std::filesystem::path(args.input).stem().string();
+  if (!args.frames.empty()) {
+    const FrameRange range = parse_frame_range(args.frames);
+    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
+    check_frame_pattern(pattern);
+    Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+    if (args.width) scene.width = args.width;
+    if (args.height) scene.height = args.height;
+    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    return;
+  }
+  const std::string output = args.output.empty() ? stem + ".png" : args.output;
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
@@ -109,6 +124,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
+  cmd->add_option("--frames", args->frames,
+                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
+      ->excludes("--repeat")->excludes("--stats-json");
   cmd->callback([args] { run(*args); });
 }
 

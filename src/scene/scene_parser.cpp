@@ -28,49 +28,17 @@ void parse_image(const json::Node& node, Scene& scene) {
   if (auto n = obj.get("background")) scene.background = scene_values::color(*n);
 }
 
-Camera parse_camera(const json::Node& node) {
-  const json::Object obj(node, {"eye", "target", "up", "fov_y", "near", "far"});
-  Camera c;
-  if (auto n = obj.get("eye")) c.eye = n->vec3();
-  if (auto n = obj.get("target")) c.target = n->vec3();
-  if (auto n = obj.get("up")) c.up = n->vec3();
-  if (auto n = obj.get("fov_y")) c.fov_y_deg = scene_values::in_range(*n, 0, 180, true);
-  const std::optional<json::Node> near = obj.get("near"), far = obj.get("far");
-  if (near) {
-    c.near = near->number();
-    if (!(c.near > 0)) near->fail("must be > 0, got " + near->json().dump());
-  }
-  if (far) c.far = far->number();
-  if (!(c.far > c.near)) {
-    // Blame the key the user wrote; with both defaults this cannot happen.
-    (far ? *far : *near).fail("near (" + scene_values::format(c.near) + ") must be less than far (" +
-                              scene_values::format(c.far) + ")");
-  }
-  // Degenerate views have no camera frame. Compare in double so that huge
-  // and tiny coordinates behave alike, relative to the scene's scale.
-  const glm::dvec3 view = glm::dvec3(c.target) - glm::dvec3(c.eye);
-  const double scale = std::max({1.0, glm::length(glm::dvec3(c.eye)), glm::length(glm::dvec3(c.target))});
-  if (glm::length(view) <= 1e-6 * scale) {
-    obj.node().fail("eye and target are the same point: no view direction");
-  }
-  const glm::dvec3 up(c.up);
-  if (glm::length(up) == 0) (obj.get("up") ? *obj.get("up") : obj.node()).fail("zero-length up vector");
-  if (glm::length(glm::cross(glm::normalize(view), glm::normalize(up))) < 1e-6) {
-    (obj.get("up") ? *obj.get("up") : obj.node()).fail("up is parallel to the view direction (target - eye)");
-  }
-  return c;
-}
-
 }  // namespace
 
 Scene parse_scene(const std::string& json_text, const std::string& origin) {
   const json::Json doc = json::parse(json_text, origin);
   const json::Node root(doc, "", origin);
   const json::Object top(root, {"image", "camera", "ambient", "shading", "normals", "lights", "materials",
-                                "objects"});
+                                "objects", "animation"});
   Scene scene;
   if (auto n = top.get("image")) parse_image(*n, scene);
-  if (auto n = top.get("camera")) scene.camera = parse_camera(*n);
+  if (auto n = top.get("camera")) scene.camera = scene_parts::parse_camera(*n, scene.camera);
+  if (auto n = top.get("animation")) scene.camera_animation = scene_parts::parse_animation(*n, scene.camera);
   if (auto n = top.get("ambient")) scene.ambient = scene_values::color(*n);
 
   scene_parts::ObjectDefaults defaults;

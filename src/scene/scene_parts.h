@@ -11,6 +11,12 @@
 
 namespace valgus::scene_parts {
 
+// The "camera" object, or one of the animation's camera keys (which also
+// take "frame"); keys absent from the file keep their value in `base`.
+Camera parse_camera(const json::Node& node, const Camera& base, bool animation_key = false);
+// The "animation" object; `camera` is the scene's (the keys' defaults).
+CameraAnimation parse_animation(const json::Node& node, const Camera& camera);
+
 Light parse_light(const json::Node& node);
 Material parse_material(const json::Node& node, const std::string& name);
 
