@@ -30,7 +30,16 @@ find_package(Freetype REQUIRED)
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
   src/scene/*.cpp src/raster/*.cpp)
-add_library(valgus STATIC ${VALGUS_SOURCES})
+# The tables of data/ become one generated source (cmake/embed_data.cmake), so
+# the library reads nothing from the source tree at run time.
+file(GLOB_RECURSE VALGUS_DATA_FILES CONFIGURE_DEPENDS data/*.csv)
+set(VALGUS_EMBEDDED_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp)
+add_custom_command(OUTPUT ${VALGUS_EMBEDDED_DATA}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data -DOUT=${VALGUS_EMBEDDED_DATA}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
+  DEPENDS ${VALGUS_DATA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
+  COMMENT "Compiling data/ into the library")
+add_library(valgus STATIC ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
 # blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.
 set(VALGUS_AVX2_FLAGS -mavx2 -mbmi2 -mfma -mf16c -mpclmul -maes)
@@ -50,10 +59,6 @@ set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block
 target_include_directories(valgus PUBLIC include PRIVATE src)
 target_compile_options(valgus PRIVATE -Wall -Wextra)
 target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
-# Only the one file that needs the source path sees it, so that every other
-# object file is the same in any checkout (and a compiler cache can share it).
-set_property(SOURCE src/color/data.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  VALGUS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(valgus PUBLIC glm::glm
   PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
           OpenEXR::OpenEXR TBB::tbb Freetype::Freetype)

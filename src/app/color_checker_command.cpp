@@ -127,7 +127,7 @@ void add_checker_command(CLI::App& color) {
   CLI::App* cmd = color.add_subcommand(
       "checker", "the 24 ColorChecker patches from their reflectances beside BabelColor's sRGB, with ΔE2000");
   cmd->add_option("-o,--output", args->output, "image to write (.png, .ppm or .exr)")->required();
-  cmd->add_option("--illuminant", args->illuminant, "D65 (default), D50, A, E, Dnn, Dnnnn or blackbody:T");
+  cmd->add_option("--illuminant", args->illuminant, std::string(kIlluminantForms) + " (default D65)");
   cmd->add_option("--observer", args->observer, "1931 (2°, default) or 1964 (10°)");
   cmd->add_flag("--json", args->json, "print JSON instead of the table");
   cmd->callback([args] { run_checker(*args); });

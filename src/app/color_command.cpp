@@ -185,7 +185,7 @@ void add_spectrum(CLI::App& color) {
   CLI::App* cmd = color.add_subcommand("spectrum", "CIE XYZ, xyY, CIELAB and sRGB of a spectrum in a CSV file");
   cmd->add_option("file", args->file, "CSV: wavelength in nm, value (reflectance 0..1, or spectral power)")->required();
   CLI::Option* emissive = cmd->add_flag("--emissive", args->emissive, "the spectrum is a light source, not a reflectance");
-  cmd->add_option("--illuminant", args->illuminant, "D65 (default), D50, A, E, Dnn, Dnnnn or blackbody:T")
+  cmd->add_option("--illuminant", args->illuminant, std::string(kIlluminantForms) + " (default D65)")
       ->excludes(emissive);
   cmd->add_option("--observer", args->observer, "1931 (2°, default) or 1964 (10°)");
   cmd->add_option("--k", args->k, "luminous efficacy for --emissive (683 lm/W; the lecture uses 680)")

@@ -5,7 +5,6 @@
 #include <valgus/color/spectral_csv.h>
 #include <valgus/error.h>
 
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -14,9 +13,10 @@ namespace valgus {
 namespace {
 
 // Rows of the reference CSV as column name -> text.
-std::vector<std::map<std::string, std::string>> read_reference(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open");
+// `relative` is under data/; `path` names it in messages.
+std::vector<std::map<std::string, std::string>> read_reference(const std::string& relative,
+                                                               const std::string& path) {
+  std::istringstream in{std::string(data_file(relative))};
   auto split = [](const std::string& line) {
     std::vector<std::string> fields;
     std::stringstream s(line);
@@ -48,10 +48,11 @@ double number(const std::map<std::string, std::string>& row, const std::string& 
 }
 
 std::vector<ColorCheckerPatch> load() {
-  const SpectralTable spectra = load_spectral_csv(
-      data_path("spectra/colorchecker/colorchecker_babelcolor_avg_reflectance_380_730_10nm.csv"));
-  const std::string ref_path = data_path("spectra/colorchecker/colorchecker_babelcolor_avg_reference_values.csv");
-  const auto rows = read_reference(ref_path);
+  const SpectralTable spectra =
+      load_data_table("spectra/colorchecker/colorchecker_babelcolor_avg_reflectance_380_730_10nm.csv");
+  const std::string ref_file = "spectra/colorchecker/colorchecker_babelcolor_avg_reference_values.csv";
+  const std::string ref_path = "data/" + ref_file;
+  const auto rows = read_reference(ref_file, ref_path);
   if (rows.size() != 24 || spectra.columns.size() != 24)
     throw Error(ref_path + ": expected 24 patches in both ColorChecker tables");
   std::vector<ColorCheckerPatch> patches;

@@ -1,30 +1,22 @@
-// Locating the colour tables. The environment wins so that an installed
-// binary (or a test) can be pointed at another copy of data/.
+// The compiled-in colour tables, looked up by their path under data/.
 #include <valgus/color/data.h>
 #include <valgus/error.h>
 
-#include <cstdlib>
-#include <filesystem>
+#include "color/embedded_data.h"
+
+#include <sstream>
 
 namespace valgus {
 
-std::string data_dir() {
-  const char* env = std::getenv("VALGUS_DATA");
-  if (env != nullptr && *env != '\0') return env;
-  return VALGUS_DATA_DIR;
+std::string_view data_file(const std::string& relative) {
+  for (const detail::EmbeddedFile& f : detail::embedded_files())
+    if (f.path == relative) return f.text;
+  throw Error("no compiled-in table data/" + relative);
 }
 
-std::string data_path(const std::string& relative) {
-  const std::string dir = data_dir();
-  const std::string path = dir + "/" + relative;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    const char* env = std::getenv("VALGUS_DATA");
-    const std::string origin = (env != nullptr && *env != '\0') ? "from VALGUS_DATA" : "built in";
-    throw Error("colour table " + path + " not found (data folder " + dir + ", " + origin +
-                "); set VALGUS_DATA to the folder that holds spectra/");
-  }
-  return path;
+SpectralTable load_data_table(const std::string& relative, const SpectralCsvOptions& options) {
+  std::istringstream in{std::string(data_file(relative))};
+  return parse_spectral_csv(in, "data/" + relative, options);
 }
 
 }  // namespace valgus

@@ -13,7 +13,7 @@ namespace valgus {
 namespace {
 
 Spectrum load_table(const std::string& file) {
-  return load_spectral_csv(data_path("spectra/" + file)).spectrum(0);
+  return load_data_table("spectra/" + file).spectrum(0);
 }
 
 struct DaylightBasis {
@@ -25,10 +25,21 @@ const DaylightBasis& daylight_basis() {
     SpectralCsvOptions options;
     options.allow_negative = true;  // S1 and S2 are signed
     const SpectralTable t =
-        load_spectral_csv(data_path("spectra/cie_daylight_components_S0_S1_S2_5nm.csv"), options);
+        load_data_table("spectra/cie_daylight_components_S0_S1_S2_5nm.csv", options);
     return DaylightBasis{t.spectrum("S0"), t.spectrum("S1"), t.spectrum("S2")};
   }();
   return basis;
+}
+
+// CIE 015:2018 Tables 10.1 and 12.1 (5 nm, 380-780 nm), one column per lamp.
+const SpectralTable& fluorescent_table() {
+  static const SpectralTable t = load_data_table("spectra/cie_illuminants_FL1-FL12_5nm.csv");
+  return t;
+}
+
+const SpectralTable& led_table() {
+  static const SpectralTable t = load_data_table("spectra/cie_illuminants_LED-B1-B5_5nm.csv");
+  return t;
 }
 
 bool all_digits(const std::string& s) {
@@ -115,13 +126,22 @@ Spectrum illuminant_by_name(const std::string& name) {
     const double digits = std::stod(upper.substr(1));
     return daylight(upper.size() == 3 ? digits * 100 * kNominalCctToCct : digits);
   }
+  // F1-F12 (CIE 15's FL1-FL12; both spellings), LED-B1-LED-B5.
+  for (const std::string& f : {std::string("FL"), std::string("F")})
+    if (upper.rfind(f, 0) == 0 && upper.size() <= f.size() + 2 && all_digits(upper.substr(f.size()))) {
+      const int n = std::stoi(upper.substr(f.size()));
+      if (n >= 1 && n <= 12) return fluorescent_table().spectrum("FL" + std::to_string(n));
+    }
+  for (const std::string& column : led_table().columns)
+    if (upper == column) return led_table().spectrum(column);
   const std::string prefix = "BLACKBODY:";
   double kelvin;
   if (upper.rfind(prefix, 0) == 0 && parse_number(upper.substr(prefix.size()), kelvin))
     return blackbody(kelvin);
   throw Error("unknown illuminant '" + name +
               "' (valid: D65, D50, A, E, Dnn such as D55 or D75 for a nominal daylight, "
-              "Dnnnn such as D6000 for daylight at that CCT in K, blackbody:T with T in K)");
+              "Dnnnn such as D6000 for daylight at that CCT in K, F1-F12, LED-B1-LED-B5, "
+              "blackbody:T with T in K)");
 }
 
 }  // namespace valgus

@@ -11,7 +11,7 @@ namespace {
 Observer load_observer(const std::string& name, const std::string& file) {
   SpectralCsvOptions options;
   options.nan_as_zero = true;
-  const SpectralTable t = load_spectral_csv(data_path("spectra/" + file), options);
+  const SpectralTable t = load_data_table("spectra/" + file, options);
   if (t.columns.size() != 3) throw Error(t.source + ": expected columns x_bar, y_bar, z_bar");
   return Observer{name, t.spectrum(0), t.spectrum(1), t.spectrum(2)};
 }

@@ -154,9 +154,9 @@ TEST(ColorCommand, SpectrumBadFiles) {
 
 TEST(ColorCommand, SpectrumBadOptions) {
   const std::string csv = write_file("color-opts", "grey.csv", "380,0.5\n780,0.5\n");
-  const auto illuminant = run_valgus("color spectrum " + csv + " --illuminant F2");
+  const auto illuminant = run_valgus("color spectrum " + csv + " --illuminant F13");
   EXPECT_EQ(illuminant.status, 1);
-  EXPECT_NE(illuminant.output.find("unknown illuminant 'F2'"), std::string::npos) << illuminant.output;
+  EXPECT_NE(illuminant.output.find("unknown illuminant 'F13'"), std::string::npos) << illuminant.output;
   const auto observer = run_valgus("color spectrum " + csv + " --observer 2006");
   EXPECT_EQ(observer.status, 1);
   EXPECT_NE(observer.output.find("unknown observer '2006' (valid: 1931, 1964)"), std::string::npos);
@@ -167,14 +167,21 @@ TEST(ColorCommand, SpectrumBadOptions) {
     EXPECT_EQ(run_valgus("color spectrum " + csv + " --illuminant " + ok).status, 0) << ok;
 }
 
-TEST(ColorCommand, MissingTablesNameVALGUS_DATA) {
-  const std::string csv = write_file("color-data", "grey.csv", "380,0.5\n780,0.5\n");
-  setenv("VALGUS_DATA", "/nonexistent-valgus-data", 1);
-  const auto r = run_valgus("color spectrum " + csv);
-  unsetenv("VALGUS_DATA");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("/nonexistent-valgus-data/spectra/"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("set VALGUS_DATA"), std::string::npos) << r.output;
+// The tables are compiled in: a copy of the binary in an empty folder, run
+// from there, still has its observers and illuminants (A's white under the
+// 2° observer is CIE 15's (109.850, 100, 35.585)).
+TEST(ColorCommand, CopiedBinaryNeedsNoDataFolder) {
+  const auto dir = testing::temp_dir("color-copied-binary");
+  std::filesystem::copy_file(VALGUS_BINARY, dir / "valgus");
+  std::filesystem::permissions(dir / "valgus", std::filesystem::perms::owner_all);
+  const std::string csv = write_file("color-copied-data", "white.csv", "380,1\n780,1\n");
+  const auto r = testing::run_shell("cd " + testing::shell_quote(dir.string()) +
+                                    " && ./valgus color spectrum --json --illuminant A " + csv + " 2>&1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(doc["lab_white"][0].get<double>(), 109.850, 0.005);
+  EXPECT_NEAR(doc["lab_white"][2].get<double>(), 35.585, 0.005);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

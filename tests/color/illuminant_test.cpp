@@ -1,6 +1,8 @@
 // Illuminants: the CIE daylight recipe and Planck's law are checked against
 // the CIE's own tables, which were computed independently of this code.
 #include <valgus/color/illuminant.h>
+#include <valgus/color/observer.h>
+#include <valgus/color/tristimulus.h>
 #include <valgus/error.h>
 
 #include <gtest/gtest.h>
@@ -80,9 +82,40 @@ TEST(ColorIlluminant, ByName) {
   EXPECT_EQ(illuminant_by_name("D6000").values(), daylight(6000).values());
   EXPECT_EQ(illuminant_by_name("blackbody:3000").values(), blackbody(3000).values());
   const std::string long_digits = "D" + std::string(400, '9');
-  for (const std::string bad : {"F2", "D", "D3000", "D6", "D123456", "blackbody:", "blackbody:-5", "blackbody:x",
+  const std::string long_f = "F" + std::string(400, '1');
+  for (const std::string bad : {"F13", "F0", "FL", long_f.c_str(), "LED-B", "D", "D3000", "D6", "D123456", "blackbody:", "blackbody:-5", "blackbody:x",
                                 "blackbody:inf", "", long_digits.c_str()})
     EXPECT_THROW(illuminant_by_name(bad), Error) << bad;
+}
+
+// CIE 015:2018 Tables 10.3 and 12.3 publish the chromaticity (2° observer)
+// of each fluorescent and LED illuminant, computed from the same 5 nm tables
+// by 5 nm summation. valgus sums at 1 nm over the linearly interpolated
+// table, which moves line spectra by up to a few 1e-4; FL1's published y
+// (0.3373) is 2e-4 above what its own table gives even by 5 nm summation.
+TEST(ColorIlluminant, FluorescentAndLedChromaticitiesMatchCie15) {
+  struct Published {
+    const char* name;
+    double x, y;
+  };
+  const Published table[] = {
+      {"F1", 0.3131, 0.3373},     {"F2", 0.3721, 0.3751},     {"F3", 0.4091, 0.3941},
+      {"F4", 0.4402, 0.4031},     {"F5", 0.3138, 0.3452},     {"F6", 0.3779, 0.3882},
+      {"F7", 0.3129, 0.3292},     {"F8", 0.3458, 0.3586},     {"F9", 0.3741, 0.3727},
+      {"F10", 0.3458, 0.3588},    {"F11", 0.3805, 0.3769},    {"F12", 0.4370, 0.4042},
+      {"LED-B1", 0.4560, 0.4078}, {"LED-B2", 0.4357, 0.4012}, {"LED-B3", 0.3756, 0.3723},
+      {"LED-B4", 0.3422, 0.3502}, {"LED-B5", 0.3118, 0.3236},
+  };
+  for (const Published& p : table) {
+    const glm::dvec2 xy = chromaticity(white_point(illuminant_by_name(p.name), cie1931_2deg()));
+    EXPECT_NEAR(xy.x, p.x, 6e-4) << p.name;
+    EXPECT_NEAR(xy.y, p.y, 6e-4) << p.name;
+  }
+  // Both spellings and any case name the same lamp.
+  EXPECT_EQ(illuminant_by_name("fl11").values(), illuminant_by_name("F11").values());
+  EXPECT_EQ(illuminant_by_name("led-b3").values(), illuminant_by_name("LED-B3").values());
+  EXPECT_THROW(illuminant_by_name("F13"), Error);
+  EXPECT_THROW(illuminant_by_name("LED-B6"), Error);
 }
 
 }  // namespace

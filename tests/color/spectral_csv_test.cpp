@@ -1,11 +1,12 @@
 // CSV loading: good files parse; every kind of bad line is reported with its
 // file and line number.
-#include <valgus/color/data.h>
 #include <valgus/color/spectral_csv.h>
 #include <valgus/error.h>
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace valgus {
@@ -93,7 +94,10 @@ TEST(ColorSpectralCsv, MissingFileAndWrongColumnCount) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/x.csv: cannot open"), std::string::npos);
   }
   // The observer table has three value columns, not one.
-  EXPECT_THROW(load_spectrum_csv(data_path("spectra/cie1931_2deg_xyz_1nm.csv")), Error);
+  const auto three = std::filesystem::temp_directory_path() / "valgus-three-columns.csv";
+  std::ofstream(three) << "nm,x,y,z\n400,1,2,3\n410,1,2,3\n";
+  EXPECT_THROW(load_spectrum_csv(three.string()), Error);
+  std::filesystem::remove(three);
   EXPECT_THROW(parse("nm,v\n400,1\n410,2\n").spectrum("w"), Error);
 }
 

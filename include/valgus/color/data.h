@@ -1,15 +1,19 @@
 #pragma once
-// Where the colour tables live at run time: $VALGUS_DATA if set, else the
-// repository's data/ folder recorded at build time (VALGUS_DATA_DIR).
+// The colour tables (CIE observers and illuminants, ColorChecker, metals) are
+// compiled into the library from the repository's data/ folder at build time:
+// nothing is read from disk at run time, so a moved or installed binary has
+// all of them (docs/color.md, "Tables").
+#include <valgus/color/spectral_csv.h>
+
 #include <string>
+#include <string_view>
 
 namespace valgus {
 
-// The data folder currently in effect (no check that it exists).
-std::string data_dir();
+// The text of data/<relative>; throws valgus::Error naming it if there is none.
+std::string_view data_file(const std::string& relative);
 
-// data_dir() + "/" + relative, checked to exist; throws valgus::Error that
-// names the path and how to point VALGUS_DATA elsewhere.
-std::string data_path(const std::string& relative);
+// data/<relative> read as a spectral CSV; messages name "data/<relative>".
+SpectralTable load_data_table(const std::string& relative, const SpectralCsvOptions& options = {});
 
 }  // namespace valgus

@@ -35,8 +35,13 @@ Spectrum blackbody(double kelvin);
 
 // "D65", "D50", "A", "E" (the tables); "D55", "D75", ... (two digits: a
 // nominal daylight, ×100 K × kNominalCctToCct); "D6000" (four or five digits:
-// daylight at that CCT in K); "blackbody:T" (Planck at T kelvin). Case is
+// daylight at that CCT in K); "F1".."F12" (also "FL1".., the CIE 015:2018
+// fluorescent lamps) and "LED-B1".."LED-B5" (its phosphor LEDs), 5 nm tables
+// read linearly between samples; "blackbody:T" (Planck at T kelvin). Case is
 // ignored. Throws valgus::Error listing the forms.
 Spectrum illuminant_by_name(const std::string& name);
+// The forms illuminant_by_name reads, for help texts.
+inline constexpr const char* kIlluminantForms =
+    "D65, D50, A, E, Dnn (D55), Dnnnn (D6000 K), F1-F12, LED-B1-LED-B5 or blackbody:T";
 
 }  // namespace valgus
