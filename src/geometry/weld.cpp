@@ -20,16 +20,28 @@ struct PositionHash {
 
 }  // namespace
 
-void weld_identical_positions(Mesh& mesh) {
+std::vector<std::uint32_t> identical_position_ids(const std::vector<glm::vec3>& positions) {
   std::unordered_map<glm::vec3, std::uint32_t, PositionHash> first;
-  first.reserve(mesh.positions.size());
+  first.reserve(positions.size());
+  std::vector<std::uint32_t> ids(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    ids[i] = first.emplace(positions[i], static_cast<std::uint32_t>(i)).first->second;
+  return ids;
+}
+
+void weld_identical_positions(Mesh& mesh) {
+  const std::vector<std::uint32_t> first = identical_position_ids(mesh.positions);
+  // Kept positions are renumbered densely in their original order.
   std::vector<std::uint32_t> remap(mesh.positions.size());
   std::vector<glm::vec3> kept;
   kept.reserve(mesh.positions.size());
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const auto [it, inserted] = first.emplace(mesh.positions[i], static_cast<std::uint32_t>(kept.size()));
-    if (inserted) kept.push_back(mesh.positions[i]);
-    remap[i] = it->second;
+    if (first[i] == i) {
+      remap[i] = static_cast<std::uint32_t>(kept.size());
+      kept.push_back(mesh.positions[i]);
+    } else {
+      remap[i] = remap[first[i]];
+    }
   }
   for (glm::uvec3& t : mesh.triangles) t = glm::uvec3(remap[t[0]], remap[t[1]], remap[t[2]]);
   mesh.positions = std::move(kept);
