@@ -16,17 +16,50 @@ enum class NormalWeighting {
   angle,  // faces weighted by the corner angle at the vertex
 };
 
+// An edge of the mesh with the one or two triangles that share it. Edges
+// are keyed by position, not by vertex index, so corners split by a file
+// format (a cube with per-face normals) still join their faces.
+struct MeshEdge {
+  static constexpr std::uint32_t kNoFace = ~0u;
+  std::uint32_t v[2];     // vertex indices (of the first triangle that has the edge)
+  std::uint32_t face[2];  // face[1] == kNoFace: a boundary edge
+  bool boundary() const { return face[1] == kNoFace; }
+};
+
 struct Mesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;  // one per position, unit length
+  // Optional per-vertex attributes: each is either empty (the mesh has none)
+  // or holds exactly one entry per position.
+  // Texture coordinates of sets 0 and 1 (glTF TEXCOORD_0/_1, OBJ `vt`), in
+  // glTF's convention: (0, 0) is the first texel of the image's first (top)
+  // row, u grows to the right, v downwards.
+  std::vector<glm::vec2> uv0, uv1;
+  // Tangent frame for normal maps: xyz = unit tangent t along +u, orthogonal
+  // to the normal; w = handedness ±1, so that the bitangent is
+  // b = w * cross(n, t) (glTF TANGENT, MikkTSpace). Filled from the file or
+  // by compute_vertex_tangents from uv0.
+  std::vector<glm::vec4> tangents;
+  // Linear RGBA vertex colours (glTF COLOR_0, PLY red/green/blue/alpha),
+  // multiplied into the base colour; alpha is 1 where the file gives none.
+  std::vector<glm::vec4> colors;
   std::vector<glm::uvec3> triangles;
   // Index into the scene's materials for each triangle, or empty when the
   // whole mesh uses its object's material.
   std::vector<std::uint32_t> triangle_material;
+  // Edge adjacency for outlines, filled once by compute_edge_adjacency (empty
+  // until then).
+  std::vector<MeshEdge> edges;
 };
 
 // Fills mesh.normals from the faces. Degenerate faces (zero area) contribute
 // nothing; a vertex touched only by degenerate faces gets (0, 0, 1).
 void compute_vertex_normals(Mesh& mesh, NormalWeighting weighting);
+
+// Fills mesh.edges: every edge of the triangles once, with its faces. An edge
+// shared by more than two triangles (non-manifold) is kept as a boundary of
+// each of them, so that it is always drawn; degenerate triangles (two equal
+// corners) have no edges.
+void compute_edge_adjacency(Mesh& mesh);
 
 }  // namespace valgus
