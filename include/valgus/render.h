@@ -8,8 +8,16 @@
 
 namespace valgus {
 
+namespace shading {
+class LightVisibility;  // src/shading/visibility.h
+}
+
 struct RenderOptions {
   int threads = 0;  // 0: all cores
+  // Shadows: asked, per batch of lit points, how much of each light reaches
+  // them (src/trace's Embree occlusion rays, wired by the command). Not
+  // owned; nullptr: no shadows.
+  const shading::LightVisibility* shadows = nullptr;
 };
 
 struct RenderStats {

@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "app/frame_range.h"
 #include "app/progress_bar.h"
+#include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -55,10 +56,23 @@ double peak_rss_mb() {
 
 // Renders args.repeat frames into `image` and writes the last one; returns
 // each frame's time in ms.
+// The rasterizer's shadows come from Embree occlusion rays: built here, once
+// per scene, handed to the Renderer through RenderOptions (raster/ never
+// includes trace/).
+std::unique_ptr<trace::EmbreeVisibility> raster_shadows(const RenderArgs& args, const Scene& scene) {
+  bool any = args.shadows;
+  for (const Light& l : scene.lights) any |= l.shadows;
+  if (!any) return nullptr;
+  auto shadows = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
+  shadows->update(scene);
+  return shadows;
+}
+
 template <typename Target>
 std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
                                   RenderStats& stats) {
-  Renderer renderer({args.threads});
+  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+  Renderer renderer({args.threads, shadows.get()});
   std::vector<double> ms;
   for (int i = 0; i < args.repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 #include "raster/raster_triangle.h"
 #include "shading/light.h"
 #include "shading/reflection.h"
+#include "shading/visibility.h"
 
 #include <valgus/scene.h>
 
@@ -38,6 +39,7 @@ struct Frame {
   glm::vec3 eye{0};
   glm::vec3 background{0};
   std::vector<shading::PreparedLight> lights;
+  const shading::LightVisibility* shadows = nullptr;  // null: every light reaches every point
   std::vector<MaterialFrame> materials;
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;

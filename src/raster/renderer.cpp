@@ -8,6 +8,7 @@
 #include "raster/setup.h"
 #include "raster/tile.h"
 #include "raster/vertex_stage.h"
+#include "shading/visibility.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -37,6 +38,7 @@ struct Renderer::Impl {
 
   void vertex_stage(const Scene& scene) {
     prepare_frame(scene, frame);
+    frame.shadows = options.shadows && options.shadows->any() ? options.shadows : nullptr;
     vertex_material.resize(frame.objects.size());
     for (std::size_t i = 0; i < frame.objects.size(); ++i) {
       const Mesh& mesh = *frame.objects[i].mesh;

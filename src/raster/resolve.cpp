@@ -100,6 +100,15 @@ class SrgbPixels {
   int first_[kTileSize], last_[kTileSize];  // span of shaded pixels per row
 };
 
+// The unit normal of the triangle's plane on its visible side.
+glm::vec3 geometric_normal(const Frame& frame, const TileEntry& e) {
+  const glm::vec3& p0 = frame.world_position[e.vertex[0]];
+  const glm::vec3 cross = glm::cross(frame.world_position[e.vertex[1]] - p0, frame.world_position[e.vertex[2]] - p0);
+  const float len = glm::length(cross);
+  const glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
+  return e.back_face ? -n : n;
+}
+
 // Flat shading: the lecture's constant shading, one geometric normal per
 // triangle, lit at its centroid (a back face, double-sided, with -n); lit
 // here for the triangles that won pixels, in SIMD batches like Phong pixels.
@@ -108,8 +117,7 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
   points.count = 0;
   const auto flush_flat = [&] {
     if (points.count == 0) return;
-    const MaterialFrame& m = frame.materials[points.material];
-    shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points.batch(points.count));
+    light_batch(frame, points.material, points.batch(points.count), points);
     for (int i = 0; i < points.count; ++i)
       buf.entries[buf.flat_entry[i]].flat_color = {points.r[i], points.g[i], points.b[i]};
     points.count = 0;
@@ -124,11 +132,9 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
     const glm::vec3& p0 = frame.world_position[e.vertex[0]];
     const glm::vec3& p1 = frame.world_position[e.vertex[1]];
     const glm::vec3& p2 = frame.world_position[e.vertex[2]];
-    const glm::vec3 cross = glm::cross(p1 - p0, p2 - p0);
-    const float len = glm::length(cross);
-    glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
-    if (e.back_face) n = -n;
+    const glm::vec3 n = geometric_normal(frame, e);
     buf.flat_entry[points.count] = k;
+    if (frame.shadows) points.set_shadow(points.count, n, e.vertex[0]);
     points.set(points.count++, (p0 + p1 + p2) / 3.0f, n);
   }
   flush_flat();
@@ -138,8 +144,7 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
 template <typename Pixels>
 void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
   if (points.count == 0) return;
-  const MaterialFrame& m = frame.materials[points.material];
-  shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points.batch(points.count));
+  light_batch(frame, points.material, points.batch(points.count), points);
   for (int i = 0; i < points.count; ++i) {
     const int local = points.pixel[i];
     out.put(rect.x0 + local % kTileSize, rect.y0 + local / kTileSize, {points.r[i], points.g[i], points.b[i]});
@@ -178,6 +183,10 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       if (entry.back_face) n = -n;
       const int i = phong.count++;
       phong.set(i, p, n);
+      // Shadow rays start off the triangle's plane (trace/ray_offset.h), so
+      // they need its geometric normal, on the visible side.
+      if (frame.shadows)
+        phong.set_shadow(i, geometric_normal(frame, entry), static_cast<std::uint32_t>(y * frame.width + x));
       phong.pixel[i] = static_cast<std::uint16_t>((y - rect.y0) * kTileSize + (x - rect.x0));
     }
   }

@@ -6,6 +6,7 @@
 // that passes an early depth test, without paying for overdraw.
 #include "raster/raster_triangle.h"
 #include "raster/setup.h"
+#include "raster/shadowed_lighting.h"
 #include "shading/batch.h"
 
 #include <cstdint>
@@ -46,7 +47,7 @@ inline TileRect tile_rect(const TileGrid& grid, int tile) {
 
 // Per-pixel Phong shading gathers the tile's visible points of one material
 // into structure-of-arrays form and lights them SIMD-wide (shading/batch.h).
-struct PhongPoints : shading::PointArrays<kTileSize * kTileSize> {
+struct PhongPoints : shading::PointArrays<kTileSize * kTileSize>, ShadowInputs<kTileSize * kTileSize> {
   std::uint16_t pixel[kTileSize * kTileSize];  // tile-local pixel index
   int count = 0;
   std::uint32_t material = ~0u;

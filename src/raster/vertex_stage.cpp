@@ -3,6 +3,7 @@
 #include "raster/clip.h"
 #include "raster/transform.h"
 #include "raster/vertex_block.h"
+#include "raster/shadowed_lighting.h"
 #include "shading/batch.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -52,12 +53,16 @@ namespace {
 // Gouraud lights vertices SIMD-wide: a block of vertices sharing a material
 // is lit by the batch kernel from the block's structure-of-arrays output.
 struct VertexBatch : shading::PointArrays<kVertexBlock> {
+  // With shadows, a vertex's rays start along its own (possibly negated)
+  // normal, and its frame index seeds its soft-shadow samples.
+  std::uint32_t key[kVertexBlock + shading::kBatchAlign];
   void light(Frame& frame, std::uint32_t first, int count, std::uint32_t material, std::vector<glm::vec3>& out,
              float sign) {
-    const MaterialFrame& m = frame.materials[material];
     if (sign < 0)
       for (int i = 0; i < count; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
-    shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, batch(count));
+    if (frame.shadows)
+      for (int i = 0; i < count; ++i) key[i] = first + static_cast<std::uint32_t>(i);
+    light_batch(frame, material, batch(count), nx, ny, nz, key);
     for (int i = 0; i < count; ++i) out[first + i] = {r[i], g[i], b[i]};
   }
 };

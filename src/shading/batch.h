@@ -15,10 +15,14 @@ namespace valgus::shading {
 // (nx[i], ny[i], nz[i]); the result goes to (r[i], g[i], b[i]). Arrays hold
 // at least round_up_to_batch(count) elements; lanes past count are computed
 // on whatever they contain and must be ignored by the caller.
+// With `visible` (shadows, shading/visibility.h), light k's term at point i
+// is scaled by visible[k * visible_stride + i].
 struct PointBatch {
   const float *px, *py, *pz, *nx, *ny, *nz;
   float *r, *g, *b;
   std::size_t count;
+  const float* visible = nullptr;
+  std::size_t visible_stride = 0;
 };
 
 inline constexpr std::size_t kBatchAlign = 16;  // the widest vector: 16 floats

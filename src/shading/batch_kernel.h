@@ -87,7 +87,8 @@ void Illuminate(const SurfaceTerms& s, const PreparedLight* lights, std::size_t 
       const V spec = PowClamped(d, cos_spec, s.n);
       // Lit only where n.l > 0 and the light reaches the point.
       const auto lit = hn::And(hn::Gt(n_dot_l, zero), hn::Gt(scale, zero));
-      const V weight = hn::IfThenElseZero(lit, scale);
+      V weight = hn::IfThenElseZero(lit, scale);
+      if (batch.visible) weight = hn::Mul(weight, hn::LoadU(d, batch.visible + k * batch.visible_stride + i));
       const V diffuse = hn::Mul(weight, n_dot_l), specular = hn::Mul(weight, spec);
       r = hn::MulAdd(hn::Set(d, light.L.x), hn::MulAdd(hn::Set(d, s.k_d.x), diffuse, hn::Mul(hn::Set(d, s.k_s.x), specular)), r);
       g = hn::MulAdd(hn::Set(d, light.L.y), hn::MulAdd(hn::Set(d, s.k_d.y), diffuse, hn::Mul(hn::Set(d, s.k_s.y), specular)), g);

@@ -17,22 +17,36 @@ std::vector<ShadowLight> shadow_lights(const std::vector<Light>& lights, bool al
   return out;
 }
 
-float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
-                             SampleKey key, std::uint64_t& rays) const {
-  const ShadowLight& shadow = shadow_[i];
-  if (!shadow.casts) return 1.0f;
+namespace {
+
+// The segment to a point light stops just short of it, so that a surface
+// through the light's own position does not hide it.
+constexpr float kShort = 1.0f - 0x1p-12f;
+
+}  // namespace
+
+bool ShadowRays::soft(std::size_t i) const {
+  const float size = lights_[i].type == LightType::directional ? shadow_[i].tan_half_angle : shadow_[i].radius;
+  return size > 0.0f && strata_.count() > 1;
+}
+
+ShadowSegment ShadowRays::centre(std::size_t i, const shading::Incidence& in, const glm::vec3& p,
+                                 const glm::vec3& ng) const {
   const shading::PreparedLight& light = lights_[i];
   const glm::vec3 o = offset_origin(p, ng, in.l, scene_.extent());
-  const bool directional = light.type == LightType::directional;
-  const float size = directional ? shadow.tan_half_angle : shadow.radius;
-  // The segment to a point light stops just short of it, so that a surface
-  // through the light's own position does not hide it.
-  constexpr float kShort = 1.0f - 0x1p-12f;
-  const float tfar = directional ? std::numeric_limits<float>::infinity() : kShort;
-  if (size <= 0.0f || strata_.count() == 1) {
+  if (light.type == LightType::directional) return {o, in.l, std::numeric_limits<float>::infinity()};
+  return {o, light.position - o, kShort};
+}
+
+float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
+                             SampleKey key, std::uint64_t& rays) const {
+  if (!shadow_[i].casts) return 1.0f;
+  const ShadowSegment c = centre(i, in, p, ng);
+  if (!soft(i)) {
     ++rays;
-    return scene_.occluded(o, directional ? in.l : light.position - o, 0.0f, tfar) ? 0.0f : 1.0f;
+    return scene_.occluded(c.org, c.dir, 0.0f, c.tfar) ? 0.0f : 1.0f;
   }
+  const float size = lights_[i].type == LightType::directional ? shadow_[i].tan_half_angle : shadow_[i].radius;
   glm::vec3 t, b;
   orthonormal_basis(in.l, t, b);
   int seen = 0;
@@ -41,9 +55,8 @@ float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const 
   for (int k = 0; k < strata_.count(); ++k) {
     key.sample = (pixel_sample << 16) ^ static_cast<std::uint32_t>(k);
     const glm::vec2 d = size * concentric_disc(strata_.sample(k, key.hash()));
-    const glm::vec3 offset = d.x * t + d.y * b;
-    const glm::vec3 dir = directional ? in.l + offset : light.position + offset - o;
-    seen += !scene_.occluded(o, dir, 0.0f, tfar);
+    // A point of the disc facing p (directional: across l at unit distance).
+    seen += !scene_.occluded(c.org, c.dir + d.x * t + d.y * b, 0.0f, c.tfar);
   }
   rays += strata_.count();
   return float(seen) / float(strata_.count());

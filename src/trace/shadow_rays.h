@@ -27,6 +27,12 @@ struct ShadowLight {
 
 std::vector<ShadowLight> shadow_lights(const std::vector<Light>& lights, bool all_shadows);
 
+// An occlusion ray: org + t dir, t in (0, tfar).
+struct ShadowSegment {
+  glm::vec3 org, dir;
+  float tfar;
+};
+
 class ShadowRays {
  public:
   ShadowRays(const EmbreeScene& scene, std::span<const shading::PreparedLight> lights, std::span<const ShadowLight> shadow,
@@ -36,6 +42,12 @@ class ShadowRays {
   // The fraction of light i seen from p (geometric normal ng) along in.l.
   float visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
                    SampleKey key, std::uint64_t& rays) const;
+
+  bool casts(std::size_t i) const { return shadow_[i].casts; }
+  // Whether light i is sampled over its area (else one ray, `centre`).
+  bool soft(std::size_t i) const;
+  // The one ray of a hard shadow: towards the light's centre.
+  ShadowSegment centre(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng) const;
 
  private:
   const EmbreeScene& scene_;

@@ -7,8 +7,12 @@
 // an ellipse on the plane). A light of full angle alpha hides all of itself
 // from q when angle(l, c - q) + alpha/2 <= asin(r / |c - q|) and none of it
 // when angle(l, c - q) - alpha/2 >= asin(r / |c - q|).
+// Both renderers are checked: the ray tracer, and the rasterizer in Phong
+// mode with its shadows answered by Embree (trace::EmbreeVisibility).
+#include "trace/embree_visibility.h"
 #include "trace/trace_scene.h"
 
+#include <valgus/render.h>
 #include <valgus/trace.h>
 
 #include <gtest/gtest.h>
@@ -89,13 +93,30 @@ int pixel_class(int i, int j, double angle_deg) {
   return first;
 }
 
-TEST(TraceShadows, HardShadowIsTheProjectedEllipse) {
+enum class Renderer { ray, raster };
+
+class TraceShadows : public ::testing::TestWithParam<Renderer> {};
+
+Image render_with(Renderer which, const Scene& scene) {
+  Image image;
+  if (which == Renderer::ray) {
+    TraceOptions options;
+    options.shadow_samples = 16;
+    RayTracer(options).render(scene, image);
+  } else {
+    trace::EmbreeVisibility shadows(false, 16);
+    shadows.update(scene);
+    valgus::Renderer(RenderOptions{0, &shadows}).render(scene, image);
+  }
+  return image;
+}
+
+TEST_P(TraceShadows, HardShadowIsTheProjectedEllipse) {
   const Scene scene = sphere_over_plane(0);
-  Image shadowed, plain;
-  RayTracer(TraceOptions{}).render(scene, shadowed);
+  const Image shadowed = render_with(GetParam(), scene);
   Scene unshadowed = scene;
   unshadowed.lights[0].shadows = false;
-  RayTracer(TraceOptions{}).render(unshadowed, plain);
+  const Image plain = render_with(GetParam(), unshadowed);
   const float lit = kAmbient + kDiffuse * float(std::sqrt(0.5));
   int inside = 0, outside = 0;
   for (int j = 0; j < kSize; ++j)
@@ -118,13 +139,9 @@ TEST(TraceShadows, HardShadowIsTheProjectedEllipse) {
   EXPECT_GT(outside, kSize * kSize / 2);
 }
 
-TEST(TraceShadows, SoftShadowHasUmbraAndPenumbraWhereTheyBelong) {
+TEST_P(TraceShadows, SoftShadowHasUmbraAndPenumbraWhereTheyBelong) {
   const double angle = 8;
-  const Scene scene = sphere_over_plane(float(angle));
-  Image image;
-  TraceOptions options;
-  options.shadow_samples = 16;
-  RayTracer(options).render(scene, image);
+  const Image image = render_with(GetParam(), sphere_over_plane(float(angle)));
   const float lit = kAmbient + kDiffuse * float(std::sqrt(0.5));
   int umbra = 0, penumbra_between = 0;
   for (int j = 0; j < kSize; ++j)
@@ -143,6 +160,9 @@ TEST(TraceShadows, SoftShadowHasUmbraAndPenumbraWhereTheyBelong) {
   EXPECT_GT(umbra, 100);
   EXPECT_GT(penumbra_between, 100);
 }
+
+INSTANTIATE_TEST_SUITE_P(Both, TraceShadows, ::testing::Values(Renderer::ray, Renderer::raster),
+                         [](const auto& info) { return info.param == Renderer::ray ? "Ray" : "Raster"; });
 
 }  // namespace
 }  // namespace valgus
