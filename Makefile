@@ -26,6 +26,7 @@ bench:
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DVALGUS_BENCH=ON > /dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 	bash bench/run.sh $(BUILD)
+	bash bench/ray_run.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) out

@@ -15,3 +15,8 @@ target_link_libraries(gl_reference PRIVATE valgus OpenGL::OpenGL OpenGL::EGL CLI
 foreach(tool make_meshes compare_png gl_reference)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
 endforeach()
+
+# The ray-tracing benchmark's converter to POV-Ray 3.7 (bench/ray_run.sh).
+add_executable(pov_scene pov_scene.cpp)
+target_link_libraries(pov_scene PRIVATE valgus)
+target_compile_options(pov_scene PRIVATE -Wall -Wextra)

@@ -112,7 +112,9 @@ void run(const RenderArgs& args) {
     Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
     if (args.width) scene.width = args.width;
     if (args.height) scene.height = args.height;
-    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    // The camera moves, the geometry does not: one Embree scene serves every frame's shadows.
+    const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half);
     return;
   }
   const std::string output = args.output.empty() ? stem + ".png" : args.output;
@@ -179,7 +181,8 @@ void add_render_command(CLI::App& app) {
                   "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
       ->excludes("--repeat")->excludes("--stats-json");
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
-      ->check(CLI::IsMember({"raster", "ray"}));
+      ->check(CLI::IsMember({"raster", "ray"}))
+      ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
   cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
   cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));

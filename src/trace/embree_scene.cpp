@@ -147,17 +147,14 @@ void EmbreeScene::build(const Scene& scene) {
     for (float c : {b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z}) extent_ = std::max(extent_, std::abs(c));
 }
 
-bool EmbreeScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, RayHit& hit) const {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit rh;
-  rh.ray.org_x = org.x, rh.ray.org_y = org.y, rh.ray.org_z = org.z;
-  rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
-  rh.ray.tnear = tnear, rh.ray.tfar = tfar;
-  rh.ray.time = 0, rh.ray.mask = ~0u, rh.ray.id = 0, rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene_, &context, &rh);
+void EmbreeScene::set_ray(RTCRay& ray, const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) {
+  ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
+  ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
+  ray.tnear = tnear, ray.tfar = tfar;
+  ray.time = 0, ray.mask = ~0u, ray.id = 0, ray.flags = 0;
+}
+
+bool EmbreeScene::hit(const RTCRayHit& rh, RayHit& hit) {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   hit.object = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
   hit.triangle = rh.hit.primID;
@@ -166,14 +163,38 @@ bool EmbreeScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tn
   return true;
 }
 
+namespace {
+
+void clear_hit(RTCRayHit& rh) {
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+}  // namespace
+
+bool EmbreeScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, RayHit& out) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  set_ray(rh.ray, org, dir, tnear, tfar);
+  clear_hit(rh);
+  rtcIntersect1(scene_, &context, &rh);
+  return hit(rh, out);
+}
+
+void EmbreeScene::intersect_coherent(RTCRayHit* rays, unsigned count) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  for (unsigned i = 0; i < count; ++i) clear_hit(rays[i]);
+  rtcIntersect1M(scene_, &context, rays, count, sizeof(RTCRayHit));
+}
+
 bool EmbreeScene::occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;
-  ray.org_x = org.x, ray.org_y = org.y, ray.org_z = org.z;
-  ray.dir_x = dir.x, ray.dir_y = dir.y, ray.dir_z = dir.z;
-  ray.tnear = tnear, ray.tfar = tfar;
-  ray.time = 0, ray.mask = ~0u, ray.id = 0, ray.flags = 0;
+  set_ray(ray, org, dir, tnear, tfar);
   rtcOccluded1(scene_, &context, &ray);
   return ray.tfar == -std::numeric_limits<float>::infinity();
 }

@@ -58,6 +58,11 @@ class EmbreeScene {
   // Nearest hit along org + t dir, t in (tnear, tfar).
   bool intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, RayHit& hit) const;
   bool occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const;
+  // Many coherent rays at once (a tile's camera rays): Embree's stream API;
+  // then hit() reads each result.
+  void intersect_coherent(RTCRayHit* rays, unsigned count) const;
+  static void set_ray(RTCRay& ray, const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar);
+  static bool hit(const RTCRayHit& rh, RayHit& hit);
   RTCScene handle() const { return scene_; }
 
  private:

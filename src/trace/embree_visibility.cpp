@@ -71,10 +71,8 @@ void EmbreeVisibility::evaluate(std::span<const shading::PreparedLight> lights,
       }
       const ShadowSegment s = shadows.centre(k, in, p, g);
       RTCRay ray;
-      ray.org_x = s.org.x, ray.org_y = s.org.y, ray.org_z = s.org.z;
-      ray.dir_x = s.dir.x, ray.dir_y = s.dir.y, ray.dir_z = s.dir.z;
-      ray.tnear = 0, ray.tfar = s.tfar, ray.time = 0, ray.mask = ~0u;
-      ray.id = static_cast<unsigned>(i), ray.flags = 0;
+      EmbreeScene::set_ray(ray, s.org, s.dir, 0.0f, s.tfar);
+      ray.id = static_cast<unsigned>(i);
       stream.push_back(ray);
     }
     if (stream.empty()) continue;

@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 
 namespace valgus {
@@ -54,19 +55,32 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
       RayCounts& c = counts.local();
       const int x0 = tile % tiles_x * kTile, y0 = tile / tiles_x * kTile;
       const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const auto pixel = static_cast<std::uint32_t>(y * scene.width + x);
-          glm::vec3 sum(0);
-          for (int k = 0; k < pixel_strata.count(); ++k) {
-            const SampleKey key{pixel, static_cast<std::uint32_t>(k), 0, 0};
-            const glm::vec2 at = pixel_strata.sample(k, key.hash());
-            ++c.camera;
-            sum += whitted.radiance(camera.eye(), camera.direction(float(x) + at.x, float(y) + at.y), camera.near(),
-                                    camera.far(), 0, key, c);
-          }
-          target.at(x, y) = sum / float(pixel_strata.count());
+      // A tile's camera rays for one pixel sample go to Embree as one
+      // coherent stream; each hit is then shaded (and its secondary rays
+      // traced) one by one.
+      const int w = x1 - x0, n = w * (y1 - y0);
+      RTCRayHit rays[kTile * kTile];
+      glm::vec3 sum[kTile * kTile];
+      std::fill_n(sum, n, glm::vec3(0));
+      for (int k = 0; k < pixel_strata.count(); ++k) {
+        for (int i = 0; i < n; ++i) {
+          const int x = x0 + i % w, y = y0 + i / w;
+          const SampleKey key{static_cast<std::uint32_t>(y * scene.width + x), static_cast<std::uint32_t>(k), 0, 0};
+          const glm::vec2 at = pixel_strata.sample(k, key.hash());
+          EmbreeScene::set_ray(rays[i].ray, camera.eye(), camera.direction(float(x) + at.x, float(y) + at.y),
+                               camera.near(), camera.far());
         }
+        embree.intersect_coherent(rays, static_cast<unsigned>(n));
+        c.camera += n;
+        for (int i = 0; i < n; ++i) {
+          const int x = x0 + i % w, y = y0 + i / w;
+          const SampleKey key{static_cast<std::uint32_t>(y * scene.width + x), static_cast<std::uint32_t>(k), 0, 0};
+          RayHit hit;
+          const glm::vec3 dir(rays[i].ray.dir_x, rays[i].ray.dir_y, rays[i].ray.dir_z);
+          sum[i] += EmbreeScene::hit(rays[i], hit) ? whitted.shade(hit, dir, 0, 1.0f, key, c) : whitted.background();
+        }
+      }
+      for (int i = 0; i < n; ++i) target.at(x0 + i % w, y0 + i / w) = sum[i] / float(pixel_strata.count());
       const int finished = ++done;
       if (options.progress && !reporting.test_and_set()) {
         options.progress(double(finished) / tiles);

@@ -20,9 +20,14 @@ std::vector<TraceMaterial> trace_materials(const Scene& scene) {
 }
 
 glm::vec3 Whitted::radiance(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int depth,
-                            SampleKey key, RayCounts& counts) const {
+                            float weight, SampleKey key, RayCounts& counts) const {
   RayHit hit;
   if (!scene_.intersect(org, dir, tnear, tfar, hit)) return background_;
+  return shade(hit, dir, depth, weight, key, counts);
+}
+
+glm::vec3 Whitted::shade(const RayHit& hit, const glm::vec3& dir, int depth, float weight, SampleKey key,
+                         RayCounts& counts) const {
   const SurfacePoint s = surface_point(scene_, hit, dir);
   const TraceMaterial& m = materials_[s.material];
   const glm::vec3 d = glm::normalize(dir);
@@ -34,16 +39,19 @@ glm::vec3 Whitted::radiance(const glm::vec3& org, const glm::vec3& dir, float tn
   if (depth >= max_depth_) return I;
 
   constexpr float inf = std::numeric_limits<float>::infinity();
-  const auto trace = [&](const glm::vec3& out, std::uint32_t stream) {
+  // The radiance along `out`, which will be scaled by `k`.
+  const auto trace = [&](const glm::vec3& out, const glm::vec3& k, std::uint32_t stream) {
+    const float w = weight * std::max({k.x, k.y, k.z});
+    if (w < kMinWeight) return glm::vec3(0);
     ++counts.secondary;
     SampleKey next = key;
     next.stream = next.stream * 3 + stream;
-    return radiance(offset_origin(s.p, s.ng, out, scene_.extent()), out, 0.0f, inf, depth + 1, next, counts);
+    return k * radiance(offset_origin(s.p, s.ng, out, scene_.extent()), out, 0.0f, inf, depth + 1, w, next, counts);
   };
   const bool mirror = m.mirror != glm::vec3(0);
   if (!mirror && m.transmission <= 0) return I;
   const glm::vec3 reflected = shading::mirror_direction(d, s.n);
-  if (m.transmission <= 0) return I + m.mirror * trace(reflected, 1);
+  if (m.transmission <= 0) return I + trace(reflected, m.mirror, 1);
 
   // The medium outside is air (index 1): entering through a front face,
   // eta = 1 / ior; leaving through a back face, eta = ior.
@@ -51,10 +59,9 @@ glm::vec3 Whitted::radiance(const glm::vec3& org, const glm::vec3& dir, float tn
   const float cos_i = std::clamp(-glm::dot(d, s.n), 0.0f, 1.0f);
   const float cos_t = shading::transmitted_cos(cos_i, eta);
   const float R = shading::fresnel_dielectric(cos_i, eta);
-  const glm::vec3 L_r = trace(reflected, 1);
-  glm::vec3 specular = (m.mirror + m.transmission * R) * L_r;
+  glm::vec3 specular = trace(reflected, m.mirror + m.transmission * R, 1);
   if (cos_t >= 0)  // else total internal reflection: R = 1
-    specular += m.transmission * (1.0f - R) * trace(shading::refracted_direction(d, s.n, eta, cos_i, cos_t), 2);
+    specular += trace(shading::refracted_direction(d, s.n, eta, cos_i, cos_t), glm::vec3(m.transmission * (1.0f - R)), 2);
   return I + specular;
 }
 

@@ -4,7 +4,12 @@
 // visibility) plus k_r times the radiance along the mirror direction plus,
 // for a dielectric, transmission times the Fresnel split of the reflected
 // and refracted radiance; a ray that hits nothing returns the background.
-// Bounces stop after max_depth secondary rays.
+// Bounces stop after max_depth secondary rays, and a secondary ray whose
+// weight along its path (the product of the k_r, R and T factors that
+// scale what it returns, its largest channel) falls below 1/255 is not
+// traced: adaptive depth control (Hall and Greenberg 1983), with POV-Ray's
+// default threshold (adc_bailout 1/255). Without it a glass object splits
+// every path in two at each of its surfaces, 2^max_depth rays per pixel.
 #include "shading/light.h"
 #include "shading/reflection.h"
 #include "trace/embree_scene.h"
@@ -40,9 +45,15 @@ class Whitted {
       : scene_(scene), materials_(materials), lights_(lights), shadows_(shadows), background_(background),
         max_depth_(max_depth) {}
 
-  // dir need not be unit; t in (tnear, tfar).
-  glm::vec3 radiance(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int depth, SampleKey key,
-                     RayCounts& counts) const;
+  static constexpr float kMinWeight = 1.0f / 255.0f;
+
+  // dir need not be unit; t in (tnear, tfar); weight: the path's weight so far (1 for a camera ray).
+  glm::vec3 radiance(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int depth, float weight,
+                     SampleKey key, RayCounts& counts) const;
+  // The same from a hit already found (the ray's direction `dir`).
+  glm::vec3 shade(const RayHit& hit, const glm::vec3& dir, int depth, float weight, SampleKey key,
+                  RayCounts& counts) const;
+  const glm::vec3& background() const { return background_; }
 
  private:
   const EmbreeScene& scene_;

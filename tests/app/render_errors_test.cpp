@@ -507,7 +507,9 @@ INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderMisuse,
                                                   "--max-depth"},
                                            Misuse{"MaxDepthNegative", "scene.json --max-depth -1", "--max-depth"},
                                            Misuse{"ShadowSamplesZero", "scene.json --shadow-samples 0",
-                                                  "--shadow-samples"}),
+                                                  "--shadow-samples"},
+                                           Misuse{"RayTracedFrames", "scene.json --renderer ray --frames 0:1",
+                                                  "--frames"}),
                          [](const auto& info) { return info.param.name; });
 
 TEST(AppRenderMisuseOutput, OutputFlagWithoutValue) {

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# bench/ray_run.sh BUILD: issue 12's benchmark, valgus's ray tracing and
+# rasterizer shadows against POV-Ray 3.7 on the same geometry, lights and
+# shading (bench/pov_scene converts the scene; its header gives the mapping).
+#
+# Scenes at 1920x1080 (bench/scenes/ray-*.json):
+#   ray-bunny-shadows  the bunny on a plane, 2 shadowed lights: the rasterizer
+#                      without and with ray-traced shadows, the ray tracer, POV-Ray
+#   ray-mirror-glass   mirror, glass and diffuse spheres on a mirroring floor:
+#                      the ray tracer, POV-Ray
+# valgus and POV-Ray alternate, RAY_ROUNDS times (default 3); each cell is the
+# median. valgus's time is its median frame of RAY_REPEAT (default 3) frames
+# (the Embree BVH is built in the first frame and reused); POV-Ray's is its
+# own "Trace Time" (parsing and bounding excluded). Rays per second count
+# camera + secondary + shadow rays. Writes bench/ray-results.md.
+set -euo pipefail
+
+[[ $# -eq 1 && -d "$1" ]] || { echo "usage: bench/ray_run.sh BUILD_FOLDER" >&2; exit 2; }
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=$(cd "$1" && pwd)
+VALGUS=$BUILD/valgus
+POV_SCENE=$BUILD/bench/pov_scene
+COMPARE=$BUILD/bench/compare_png
+ROUNDS=${RAY_ROUNDS:-3}
+REPEAT=${RAY_REPEAT:-3}
+THREADS=${RAY_THREADS:-2}
+OUT=$BUILD/ray-bench-out
+mkdir -p "$OUT"
+for tool in "$VALGUS" "$POV_SCENE" "$COMPARE"; do
+  [[ -x $tool ]] || { echo "ray_run.sh: $tool is missing: configure with -DVALGUS_BENCH=ON and build" >&2; exit 1; }
+done
+command -v povray > /dev/null || { echo "ray_run.sh: povray is not installed (Debian package povray)" >&2; exit 1; }
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+
+json_field() {
+  local line=$1 key=$2
+  if [[ $line =~ \"$key\":([^,\}]*) ]]; then echo "${BASH_REMATCH[1]}"; fi
+}
+median() { tr ' ' '\n' | { grep -v '^$' || true; } | sort -g | awk '{v[NR] = $1} END {
+  if (NR == 0) print ""; else if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+fmt() { [[ -n $1 ]] && printf "%.${2:-1}f" "$1" || printf "n/a"; }
+ratio() { [[ -n $1 && -n $2 ]] && awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }' || printf "n/a"; }
+
+# valgus_ms SCENE IMAGE ARGS...: one run; sets ms and rays (per frame).
+valgus_run() {
+  local scene=$1 image=$2; shift 2
+  local line
+  line=$("$VALGUS" render "$scene" -o "$image" --repeat "$REPEAT" --stats-json --threads "$THREADS" --quiet "$@" | tail -n 1)
+  ms=$(json_field "$line" median_ms)
+  local c s h
+  c=$(json_field "$line" camera_rays) s=$(json_field "$line" secondary_rays) h=$(json_field "$line" shadow_rays)
+  rays=$([[ -n $c ]] && echo $((c + s + h)) || echo "")
+}
+
+# pov_run POV IMAGE: one run; sets ms (POV-Ray's trace time) and rays.
+pov_run() {
+  local pov=$1 image=$2 log
+  log=$(povray "+I$pov" "+O$image" +W1920 +H1080 "+WT$THREADS" -D +FN File_Gamma=sRGB 2>&1) || {
+    echo "ray_run.sh: povray failed on $pov" >&2; echo "$log" | tail -5 >&2; ms="" rays=""; return; }
+  ms=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' <<< "$log" | awk '{ print $1 * 1000 }')
+  # POV-Ray's "Rays" are camera, reflected and refracted rays; its shadow rays are counted apart.
+  rays=$(awk '/^Rays:/ { r = $2 } /^Shadow Ray Tests:/ { s = $4 } END { print r + s }' <<< "$log")
+}
+
+rows=""
+# row NAME SCENE VALGUS-ARGS WITH-POV(0|1)
+row() {
+  local name=$1 scene=$2 args=$3 with_pov=$4
+  [[ $scene == /* ]] || scene=$ROOT/bench/scenes/$scene.json
+  local v_list="" p_list="" v_rays="" p_rays="" psnr="n/a"
+  local pov=$OUT/$name.pov
+  "$POV_SCENE" "$scene" "$pov"
+  for ((round = 1; round <= ROUNDS; ++round)); do
+    # shellcheck disable=SC2086
+    valgus_run "$scene" "$OUT/$name-valgus.png" $args
+    v_list+=" $ms" v_rays=$rays
+    if ((with_pov)); then
+      pov_run "$pov" "$OUT/$name-povray.png"
+      p_list+=" $ms" p_rays=$rays
+    fi
+  done
+  local v_ms p_ms
+  v_ms=$(median <<< "$v_list") p_ms=$(median <<< "$p_list")
+  if ((with_pov)) && [[ -f $OUT/$name-povray.png ]]; then
+    psnr=$(json_field "$("$COMPARE" "$OUT/$name-valgus.png" "$OUT/$name-povray.png" --diff "$OUT/$name-diff.png")" psnr_db)
+  fi
+  local v_rate="" p_rate=""
+  [[ -n $v_rays && -n $v_ms ]] && v_rate=$(awk -v r="$v_rays" -v t="$v_ms" 'BEGIN { print r / t / 1000 }')
+  [[ -n $p_rays && -n $p_ms ]] && p_rate=$(awk -v r="$p_rays" -v t="$p_ms" 'BEGIN { print r / t / 1000 }')
+  rows+="| $name | $(fmt "$v_ms" 0) | $(fmt "$p_ms" 0) | $(ratio "$p_ms" "$v_ms") | ${v_rays:-n/a} | $(fmt "$v_rate" 2) | ${p_rays:-n/a} | $(fmt "$p_rate" 2) | $psnr |
+"
+}
+
+# The baseline: the same scene with every light's shadows off.
+sed -e 's/"shadows": true/"shadows": false/g' -e "s|\.\./\.\./examples/|$ROOT/examples/|g" \
+  "$ROOT/bench/scenes/ray-bunny-shadows.json" > "$OUT/bunny-no-shadows.json"
+row raster-bunny-no-shadows "$OUT/bunny-no-shadows.json" "" 0
+# Rasterizer timings have no ray counts: shadows on adds 2 occlusion rays per shaded pixel at most.
+row raster-bunny-shadows ray-bunny-shadows "--shadows" 0
+row ray-bunny-shadows ray-bunny-shadows "--renderer ray" 1
+row ray-mirror-glass ray-mirror-glass "--renderer ray" 1
+
+cat > "$ROOT/bench/ray-results.md.tmp" <<EOF
+# Ray-tracing benchmark: valgus against POV-Ray 3.7
+
+Written by \`bench/ray_run.sh\` (\`make bench\` runs it after bench/run.sh).
+
+- Date: $(date -u '+%Y-%m-%d %H:%M UTC'); commit $(git -C "$ROOT" rev-parse --short HEAD)
+- CPU: $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(nproc) logical cores, $THREADS threads;
+  load average before the run: $load_before, at the end: $(cut -d' ' -f1-3 /proc/loadavg)
+$(awk -v l="${load_before%% *}" 'BEGIN { if (l > 0.5) print "- **The machine was busy (1-minute load " l "): these timings are not quotable; rerun on an idle machine.**" }')
+- $(povray --version 2>&1 | grep -m1 -o 'POV-Ray [0-9.]*' || echo POV-Ray), Embree $(dpkg-query -W -f='${Version}' libembree3-3 2>/dev/null || echo "?")
+- Each cell: median over $ROUNDS alternating runs. valgus ms: median frame of $REPEAT; POV-Ray ms: its trace time.
+  ratio = POV-Ray ms / valgus ms (goal for the ray tracer: >= 5). Mrays/s: camera + secondary + shadow
+  rays per frame / frame time (POV-Ray: its "Rays" plus its "Shadow Ray Tests").
+  PSNR between the two 8-bit images (they differ by design where POV-Ray's shading differs: its highlight
+  and reflection formulas; see bench/pov_scene.cpp).
+
+| run | valgus ms | POV-Ray ms | ratio | valgus rays | valgus Mrays/s | POV-Ray rays | POV-Ray Mrays/s | PSNR dB |
+|---|---|---|---|---|---|---|---|---|
+$rows
+| run | valgus ms | POV-Ray ms | ratio | valgus rays | valgus Mrays/s | POV-Ray rays | POV-Ray Mrays/s | PSNR dB |
+|---|---|---|---|---|---|---|---|---|
+$rows
+EOF
+mv "$ROOT/bench/ray-results.md.tmp" "$ROOT/bench/ray-results.md"
+cat "$ROOT/bench/ray-results.md"
