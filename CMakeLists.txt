@@ -29,7 +29,7 @@ find_package(Freetype REQUIRED)
 # Leaves (color, geometry, shading, image) never include raster, scene or app.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
-  src/scene/*.cpp src/raster/*.cpp)
+  src/scene/*.cpp src/raster/*.cpp src/io/*.cpp)
 add_library(valgus STATIC ${VALGUS_SOURCES})
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
 # blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.

@@ -4,6 +4,7 @@
 // Conventions (the XYZ they meet in, whites, gamut mapping): docs/color.md.
 #include "app/color_subcommands.h"
 #include "app/commands.h"
+#include "io/input_file.h"
 
 #include <valgus/color/illuminant.h>
 #include <valgus/color/number.h>
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,11 +95,18 @@ void run_convert(const ConvertArgs& args) {
     if (!std::isfinite(v.x + v.y + v.z)) throw Error("A B C must be finite numbers");
     emit(v);
   } else {
-    std::string line;
-    for (int line_no = 1; std::getline(std::cin, line); ++line_no) {
-      const std::vector<std::string> fields = split_fields(line);
+    // Lines are bounded (stdin may be /dev/zero, with no line ends), and so
+    // is the number of results --json holds before printing.
+    constexpr std::size_t kMaxLine = 4096, kMaxJsonResults = 1'000'000;
+    for (int line_no = 1;; ++line_no) {
+      const std::string where = "stdin line " + std::to_string(line_no);
+      const std::optional<std::string> line = read_line(std::cin, kMaxLine, where);
+      if (!line) break;
+      if (args.json && results.size() == kMaxJsonResults)
+        throw Error(where + ": --json holds at most " + std::to_string(kMaxJsonResults) + " results");
+      const std::vector<std::string> fields = split_fields(*line);
       if (fields.empty() || fields[0][0] == '#') continue;  // blank lines and comments
-      emit(parse_triple(fields, "stdin line " + std::to_string(line_no)));
+      emit(parse_triple(fields, where));
     }
   }
   if (args.json) {
@@ -140,8 +149,13 @@ SpectrumColor measure(const SpectrumArgs& args) {
   const Observer& observer = observer_by_name(args.observer);
   const GamutMapping mapping = gamut_mapping_by_name(args.gamut);
   const Spectrum sample = load_spectrum_csv(args.file);
-  if (args.emissive) return emitter_color(sample, observer, mapping, args.k);
-  return reflectance_color(sample, illuminant_by_name(args.illuminant), observer, mapping);
+  const Spectrum illuminant = args.emissive ? Spectrum() : illuminant_by_name(args.illuminant);
+  try {
+    if (args.emissive) return emitter_color(sample, observer, mapping, args.k);
+    return reflectance_color(sample, illuminant, observer, mapping);
+  } catch (const Error& e) {
+    throw Error(args.file + ": " + e.what());  // the colour maths does not know the file
+  }
 }
 
 void run_spectrum(const SpectrumArgs& args) {

@@ -2,6 +2,8 @@
 // image. With --repeat N the scene is loaded once and rendered N times, each
 // frame running the whole pipeline; --stats-json times the frames only.
 #include "app/commands.h"
+#include "app/render_timeout.h"
+#include "io/input_file.h"
 
 #include <valgus/error.h>
 #include <valgus/render.h>
@@ -31,7 +33,25 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  double timeout_s = 0;
+  std::uint64_t max_memory = 0;
+  bool allow_outside_paths = false;
 };
+
+// Bytes per pixel the output holds at once: linear float RGB and the
+// writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
+constexpr double kExrBytesPerPixel = 24, kSrgbBytesPerPixel = 8;
+
+void check_image_memory(const std::string& output, const Scene& scene, bool linear, const LoadOptions& options) {
+  const double bytes = static_cast<double>(scene.width) * scene.height *
+                       (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel);
+  if (bytes > static_cast<double>(options.memory_limit())) {
+    throw Error(output + ": a " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
+                (linear ? " float" : " 8-bit") + " image needs about " +
+                format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
+                format_bytes(options.memory_limit()) + " (--max-memory)");
+  }
+}
 
 double peak_rss_mb() {
   rusage usage{};
@@ -43,7 +63,7 @@ double peak_rss_mb() {
 // each frame's time in ms.
 template <typename Target>
 std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
-                                  RenderStats& stats) {
+                                  RenderStats& stats, RenderTimeout& timeout) {
   Renderer renderer({args.threads});
   std::vector<double> ms;
   for (int i = 0; i < args.repeat; ++i) {
@@ -52,6 +72,7 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  timeout.start_writing();
   if constexpr (std::is_same_v<Target, Image>)
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   else
@@ -65,18 +86,23 @@ void run(const RenderArgs& args) {
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
-  Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+  RenderTimeout timeout(args.timeout_s);
+  LoadOptions options;
+  options.allow_outside_paths = args.allow_outside_paths;
+  options.max_memory = args.max_memory;
+  Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
+  check_image_memory(output, scene, linear, options);
 
   RenderStats stats;
   std::vector<double> ms;
   if (linear) {
     Image image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   } else {
     SrgbImage image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   }
 
   if (args.stats_json) {
@@ -109,6 +135,16 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-memory", args->max_memory,
+                  "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "
+                  "(default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--allow-outside-paths", args->allow_outside_paths,
+                "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
   cmd->callback([args] { run(*args); });
 }
 

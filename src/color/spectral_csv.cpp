@@ -4,11 +4,13 @@
 #include <valgus/color/spectral_csv.h>
 #include <valgus/error.h>
 
+#include "io/input_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <istream>
+#include <sstream>
 
 namespace valgus {
 
@@ -116,9 +118,13 @@ SpectralTable parse_spectral_csv(std::istream& in, const std::string& source,
   return table;
 }
 
+// Far more than any measured table (1 nm steps over 300-2500 nm with a few
+// columns is under 1 MiB): a bigger "spectrum" is not one.
+constexpr std::uint64_t kMaxCsvBytes = 64ull << 20;
+
 SpectralTable load_spectral_csv(const std::string& path, const SpectralCsvOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
+  // A regular file of bounded size only: a FIFO would block, /dev/zero never ends.
+  std::istringstream in(read_regular_file(path, kMaxCsvBytes));
   return parse_spectral_csv(in, path, options);
 }
 

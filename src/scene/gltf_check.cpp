@@ -5,17 +5,35 @@
 
 #include <valgus/error.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdint>
-#include <string>
+#include <deque>
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace valgus {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Limits of the node graph (docs/robustness.md).
+constexpr std::size_t kMaxNodeDepth = 256;
+constexpr long double kMaxNodeCopies = 1'000'000;
+// Our meshes index vertices with 32 bits.
+constexpr long double kMaxVertices = 4'294'967'295.0L;
+
+std::string format_count(long double n) {
+  if (n < 1e15L) return std::to_string(static_cast<unsigned long long>(n));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3Le", n);
+  return text;
+}
 
 std::uint32_t read_u32(const std::string& bytes, std::size_t at) {
   std::uint32_t v = 0;
@@ -70,11 +88,14 @@ int base64_value(char ch) {
   return -1;
 }
 
+// Strict: padding only at the end, and only as much as the length needs.
 std::optional<std::string> decode_base64(const std::string& text) {
+  const std::size_t data = text.find_last_not_of('=') + 1;
+  if (text.size() - data > 2 || (text.size() % 4 != 0 && text.size() != data)) return std::nullopt;
   std::string out;
+  out.reserve(data / 4 * 3 + 3);
   unsigned bits = 0, count = 0;
-  for (char ch : text) {
-    if (ch == '=') break;
+  for (char ch : std::string_view(text).substr(0, data)) {
     const int v = base64_value(ch);
     if (v < 0) return std::nullopt;
     bits = bits << 6 | static_cast<unsigned>(v);
@@ -84,6 +105,7 @@ std::optional<std::string> decode_base64(const std::string& text) {
       out.push_back(static_cast<char>((bits >> count) & 0xff));
     }
   }
+  if (data % 4 == 1) return std::nullopt;  // 6 bits cannot end a byte
   return out;
 }
 
@@ -122,19 +144,24 @@ std::size_t component_count(const std::string& type) {
 
 class Checker {
  public:
-  Checker(const std::string& path, const Container& container, const json::Node& root)
-      : path_(path), container_(container), root_(root) {}
+  Checker(const std::string& path, const Container& container, const json::Node& root, const LoadOptions& options)
+      : path_(path), container_(container), root_(root), options_(options) {}
 
   void run() {
     load_buffers();
+    check_images();
     check_views();
     check_accessors();
     check_primitives();
+    check_nodes();
   }
 
  private:
   struct View {
     std::size_t buffer, offset, length, stride;
+  };
+  struct MeshCost {
+    std::size_t vertices = 0, triangles = 0;
   };
   struct Accessor {
     std::optional<std::size_t> view;
@@ -169,7 +196,10 @@ class Checker {
     for (std::size_t i = 0; i < buffers.size(); ++i) {
       const json::Node& b = buffers[i];
       const std::size_t length = non_negative(*required(b, "byteLength"));
-      std::string data;
+      // assimp holds every buffer whole, each on its own even when several
+      // name the same file: that is what loading will cost.
+      charge(length, b, "byteLength");
+      const std::string* data = nullptr;
       std::string source;
       if (auto uri = b.member("uri")) {
         const std::string u = uri->string();
@@ -180,28 +210,62 @@ class Checker {
           }
           auto decoded = decode_base64(u.substr(comma + 1));
           if (!decoded) uri->fail("invalid base64 data");
-          data = std::move(*decoded);
+          data = &decoded_.emplace_back(std::move(*decoded));
           source = "its data URI";
         } else {
-          const fs::path file = fs::path(path_).parent_path() / percent_decode(u);
-          try {
-            data = read_file(file.string());
-          } catch (const Error& e) {
-            uri->fail(e.what());
+          const std::string file = referenced_file(*uri);
+          // Each file is read once (and only as far as needed), however
+          // many buffers name it.
+          auto it = files_.find(file);
+          if (it == files_.end()) {
+            try {
+              it = files_.emplace(file, read_file(file, options_)).first;
+            } catch (const Error& e) {
+              uri->fail(e.what());
+            }
           }
-          source = file.string();
+          data = &it->second;
+          source = file;
         }
       } else {
         if (i != 0 || !container_.bin) b.fail("has no uri and there is no GLB binary chunk");
-        data = *container_.bin;
+        data = &*container_.bin;
         source = "the GLB binary chunk";
       }
-      if (data.size() < length) {
+      if (data->size() < length) {
         b.fail("byteLength is " + std::to_string(length) + " but " + source + " has only " +
-               std::to_string(data.size()) + " bytes");
+               std::to_string(data->size()) + " bytes");
       }
-      data.resize(length);
-      buffers_.push_back(std::move(data));
+      buffers_.push_back(std::string_view(*data).substr(0, length));
+    }
+  }
+
+  // A uri other than data: names a file that must stay in the model's folder
+  // (file_access.h). Percent-encoding is undone first, as assimp does.
+  std::string referenced_file(const json::Node& uri) const {
+    const std::string u = uri.string();
+    if (const std::size_t colon = u.find(':'); colon != std::string::npos && u.find('/') > colon) {
+      uri.fail("\"" + u.substr(0, colon) + ":\" URIs are not supported (only relative paths and data:)");
+    }
+    return resolve_reference(path_, percent_decode(u), path_ + ": " + uri.path(), options_, u);
+  }
+
+  void check_images() {
+    for (const json::Node& image : array("images")) {
+      if (auto uri = image.member("uri"); uri && uri->string().rfind("data:", 0) != 0) referenced_file(*uri);
+    }
+  }
+
+  // Adds `bytes` to the estimate of what loading will hold and stops at the
+  // memory limit, blaming `node` (its `key` when given).
+  void charge(long double bytes, const json::Node& node, const char* key = nullptr) {
+    estimate_ += bytes;
+    if (estimate_ > static_cast<long double>(options_.memory_limit())) {
+      const std::string at = key ? node.path() + "." + key : node.path();
+      throw Error(path_ + ": " + (at.empty() ? std::string("top level") : at) + ": loading would need about " +
+                  format_bytes(static_cast<std::uint64_t>(std::min<long double>(estimate_, 1e19L))) +
+                  ", more than the memory limit of " + format_bytes(options_.memory_limit()) +
+                  " (--max-memory)");
     }
   }
 
@@ -261,6 +325,9 @@ class Checker {
         }
       }
       if (auto sparse = a.member("sparse")) check_sparse(*sparse, acc);
+      // assimp decodes every accessor into arrays of its own; one without
+      // a bufferView is all zeros, as big as its count says.
+      charge(static_cast<long double>(acc.count) * acc.element, a, "count");
       accessors_.push_back(acc);
     }
   }
@@ -286,6 +353,7 @@ class Checker {
 
   void check_primitives() {
     for (const json::Node& mesh : array("meshes")) {
+      MeshCost cost;
       for (const json::Node& p : required(mesh, "primitives")->elements()) {
         const json::Node attributes = *required(p, "attributes");
         const json::Node position = *required(attributes, "POSITION");
@@ -296,9 +364,99 @@ class Checker {
             a.fail("has " + std::to_string(acc.count) + " elements but POSITION has " + std::to_string(vertices));
           }
         }
-        if (auto i = p.member("indices")) check_indices(*i, vertices);
+        std::size_t corners = vertices;
+        if (auto i = p.member("indices")) {
+          check_indices(*i, vertices);
+          corners = accessors_[index_into(*i, accessors_.size(), "accessors")].count;
+        }
+        cost.vertices += vertices;
+        cost.triangles += corners;  // at most one triangle per corner (strips, fans)
       }
+      meshes_.push_back(cost);
     }
+  }
+
+  // The node graph as assimp and our flattening see it: every path from a
+  // scene root to a node is one copy of its meshes. A node listing the same
+  // child twice doubles everything below it, so 30 such levels in 1 KB would
+  // make 2^30 copies: copies are counted (without building any) and limited
+  // before assimp runs. Cycles would never end; a deep chain would overflow
+  // assimp's recursion.
+  void check_nodes() {
+    const std::vector<json::Node> nodes = array("nodes");
+    if (nodes.empty()) return;
+    std::vector<std::vector<std::size_t>> children(nodes.size());
+    std::vector<std::optional<std::size_t>> mesh(nodes.size());
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (auto c = nodes[n].member("children")) {
+        for (const json::Node& child : c->elements()) children[n].push_back(index_into(child, nodes.size(), "nodes"));
+      }
+      if (auto m = nodes[n].member("mesh")) mesh[n] = index_into(*m, meshes_.size(), "meshes");
+    }
+    // Post-order walk with an explicit stack; per node: copies of the
+    // subtree (nodes, vertices, triangles) and its height.
+    struct Subtree {
+      long double nodes = 0, vertices = 0, triangles = 0;
+      std::size_t height = 0;
+    };
+    enum class State : unsigned char { unvisited, open, done };
+    std::vector<State> state(nodes.size(), State::unvisited);
+    std::vector<Subtree> subtree(nodes.size());
+    const auto visit = [&](std::size_t root) {
+      std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};  // node, next child
+      state[root] = State::open;
+      while (!stack.empty()) {
+        auto& [n, next] = stack.back();
+        if (next < children[n].size()) {
+          const std::size_t c = children[n][next++];
+          if (state[c] == State::open) nodes[n].member("children")->fail("node " + std::to_string(c) + " is its own ancestor (a cycle)");
+          if (state[c] == State::unvisited) {
+            state[c] = State::open;
+            stack.emplace_back(c, 0);
+          }
+          continue;
+        }
+        Subtree t;
+        t.nodes = 1;
+        if (mesh[n]) {
+          t.vertices = static_cast<long double>(meshes_[*mesh[n]].vertices);
+          t.triangles = static_cast<long double>(meshes_[*mesh[n]].triangles);
+        }
+        for (std::size_t c : children[n]) {
+          t.nodes += subtree[c].nodes;
+          t.vertices += subtree[c].vertices;
+          t.triangles += subtree[c].triangles;
+          t.height = std::max(t.height, subtree[c].height + 1);
+        }
+        if (t.height > kMaxNodeDepth) nodes[n].fail("nodes nest deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+        subtree[n] = t;
+        state[n] = State::done;
+        stack.pop_back();
+      }
+    };
+    Subtree total;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (state[n] == State::unvisited) visit(n);
+    }
+    // Roots: the nodes no other node lists, as assimp 5.2 takes them.
+    std::vector<bool> is_child(nodes.size(), false);
+    for (const auto& list : children) {
+      for (std::size_t c : list) is_child[c] = true;
+    }
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (is_child[n]) continue;
+      total.nodes += subtree[n].nodes;
+      total.vertices += subtree[n].vertices;
+      total.triangles += subtree[n].triangles;
+    }
+    const json::Node where = *root_.member("nodes");
+    if (total.nodes > kMaxNodeCopies) {
+      where.fail("the node graph makes " + format_count(total.nodes) + " node copies (children listed more than once), more than the limit of " + std::to_string(kMaxNodeCopies));
+    }
+    if (total.vertices > kMaxVertices) where.fail("the node graph makes " + format_count(total.vertices) + " vertices, more than the limit of " + std::to_string(kMaxVertices));
+    // Each copy: assimp's aiNode (its name alone is 1 KiB); ours: position
+    // and normal per vertex, three indices and a material per triangle.
+    charge(total.nodes * 1100 + total.vertices * 24 + total.triangles * 16, where);
   }
 
   void check_indices(const json::Node& node, std::size_t vertices) {
@@ -306,7 +464,7 @@ class Checker {
     if (!acc.is_unsigned_index) node.fail("indices must be unsigned byte, short or int scalars");
     if (!acc.view) return;  // all zero (or sparse): in range
     const View& view = views_[*acc.view];
-    const std::string& data = buffers_[view.buffer];
+    const std::string_view data = buffers_[view.buffer];
     const std::size_t stride = view.stride ? view.stride : acc.element;
     for (std::size_t k = 0; k < acc.count; ++k) {
       const std::size_t at = view.offset + acc.offset + k * stride;
@@ -322,18 +480,23 @@ class Checker {
   const std::string& path_;
   const Container& container_;
   const json::Node& root_;
-  std::vector<std::string> buffers_;
+  const LoadOptions& options_;
+  std::map<std::string, std::string> files_;  // external buffer files by path
+  std::deque<std::string> decoded_;           // data: URIs (a deque keeps them in place)
+  std::vector<std::string_view> buffers_;
+  std::vector<MeshCost> meshes_;
+  long double estimate_ = 0;
   std::vector<View> views_;
   std::vector<Accessor> accessors_;
 };
 
 }  // namespace
 
-void check_gltf(const std::string& path) {
-  const Container container = open_container(path, read_file(path));
+void check_gltf(const std::string& path, const LoadOptions& options) {
+  const Container container = open_container(path, read_file(path, options));
   const json::Json doc = json::parse(container.json, path);
   const json::Node root(doc, "", path);
-  Checker(path, container, root).run();
+  Checker(path, container, root, options).run();
 }
 
 }  // namespace valgus

@@ -3,6 +3,8 @@
 // assimp 5.2 does not check: it reads past buffer views when accessors
 // overrun them, silently drops triangles whose indices are out of range, and
 // can hang on a GLB whose chunk lengths exceed the file.
+#include <valgus/scene_io.h>
+
 #include <string>
 
 namespace valgus {
@@ -11,6 +13,9 @@ namespace valgus {
 // malformed JSON) when the GLB container is broken, a buffer is shorter than
 // its byteLength, a buffer view or accessor reaches past its buffer, a
 // primitive's attributes disagree in count, or an index is out of range.
-void check_gltf(const std::string& path);
+// Also: a uri leaving the model's folder (file_access.h), a node graph with a
+// cycle, deeper than 256 levels or copying more than 10^6 nodes, and files
+// whose loading would need more than options.memory_limit().
+void check_gltf(const std::string& path, const LoadOptions& options);
 
 }  // namespace valgus

@@ -1,5 +1,7 @@
 #include "scene/json_node.h"
 
+#include "scene/limits.h"
+
 #include <valgus/error.h>
 
 #include <algorithm>
@@ -141,9 +143,35 @@ class Checker final : public nlohmann::json_sax<Json> {
   std::vector<Frame> frames_;
 };
 
+// Nesting depth, found by a scan that builds nothing and recurses nowhere,
+// before any parser sees the text: brackets outside strings (a backslash
+// escapes the next character inside one). Malformed text is left for the
+// parser to report.
+void check_depth(const std::string& text, const std::string& origin) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limits::kMaxJsonDepth) {
+        throw Error(origin + ":" + line_column(text, i + 1) + ": JSON nested deeper than " +
+                    std::to_string(limits::kMaxJsonDepth) + " levels");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 Json parse(const std::string& text, const std::string& origin) {
+  check_depth(text, origin);
   Checker checker(text, origin);
   Json::sax_parse(text, &checker);
   return Json::parse(text);  // cannot fail: the checker accepted the text

@@ -18,7 +18,7 @@ namespace valgus::json {
 // Keeps keys in file order, so errors and materials follow the file.
 using Json = nlohmann::ordered_json;
 
-// Parses `text`; malformed JSON and duplicate keys throw valgus::Error
+// Parses `text`; malformed JSON, nesting deeper than limits::kMaxJsonDepth and duplicate keys throw valgus::Error
 // "origin:line:column: ..." or "origin: key.path: duplicate key".
 Json parse(const std::string& text, const std::string& origin);
 

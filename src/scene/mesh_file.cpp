@@ -1,10 +1,13 @@
-// read_mesh_file: picks the reader by extension, then checks what every
-// reader must deliver (triangles, finite positions, usable normals).
+// read_mesh_file: picks the reader by extension, checks what the file names
+// and what loading it would cost before any importer runs, then checks what
+// every reader must deliver (triangles, finite positions, usable normals).
 #include "scene/mesh_file.h"
 
 #include "scene/assimp_import.h"
 #include "scene/file_access.h"
 #include "scene/gltf_check.h"
+#include "scene/limits.h"
+#include "scene/assimp_check.h"
 #include "scene/ply_reader.h"
 
 #include <valgus/error.h>
@@ -28,8 +31,19 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 void check_mesh(MeshFile& file, const std::string& path) {
   Mesh& mesh = file.mesh;
   if (mesh.triangles.empty()) throw Error(path + ": contains no triangles");
+  if (file.lights.size() > limits::kMaxLights || file.materials.size() > limits::kMaxMaterials) {
+    throw Error(path + ": " + std::to_string(file.lights.size()) + " lights and " +
+                std::to_string(file.materials.size()) + " materials, more than the limits of " +
+                std::to_string(limits::kMaxLights) + " and " + std::to_string(limits::kMaxMaterials));
+  }
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     if (!finite(mesh.positions[i])) throw Error(path + ": vertex " + std::to_string(i) + " has a non-finite position");
+  }
+  // The renderer reads normal i for position i: a reader that delivered
+  // another count would make it read past the array.
+  if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) {
+    throw Error(path + ": " + std::to_string(mesh.normals.size()) + " normals for " +
+                std::to_string(mesh.positions.size()) + " vertices (one per vertex)");
   }
   // One unusable normal (zero, NaN) makes the file's normals untrustworthy
   // as a whole; they are then computed like for a file without normals.
@@ -45,21 +59,22 @@ void check_mesh(MeshFile& file, const std::string& path) {
 
 }  // namespace
 
-MeshFile read_mesh_file(const std::string& path) {
+MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
   check_readable_file(path);
   const std::string ext = lower_extension(path);
   MeshFile file;
   if (ext == ".ply") {
-    file = read_ply(path, read_file(path));
+    file = read_ply(path, read_file(path, options), options.memory_limit());
   } else if (ext == ".gltf" || ext == ".glb") {
-    check_gltf(path);
-    AssimpOptions options;
-    options.gltf = true;
-    file = import_with_assimp(path, options);
+    check_gltf(path, options);
+    AssimpOptions assimp;
+    assimp.gltf = true;
+    file = import_with_assimp(path, assimp);
   } else {
-    AssimpOptions options;
-    options.keep_normals = ext != ".stl";
-    file = import_with_assimp(path, options);
+    check_assimp_input(path, ext, options);
+    AssimpOptions assimp;
+    assimp.keep_normals = ext != ".stl";
+    file = import_with_assimp(path, assimp);
   }
   check_mesh(file, path);
   return file;

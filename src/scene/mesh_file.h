@@ -3,6 +3,7 @@
 // own reader) into the file's world space, before it joins a scene.
 #include <valgus/mesh.h>
 #include <valgus/scene.h>
+#include <valgus/scene_io.h>
 
 #include <cstdint>
 #include <string>
@@ -24,7 +25,8 @@ struct MeshFile {
 };
 
 // Throws valgus::Error "path: what" for a missing, unreadable or malformed
-// file, out-of-range indices, or a file without triangles.
-MeshFile read_mesh_file(const std::string& path);
+// file, out-of-range indices, a file without triangles, a reference leaving
+// the file's folder, or a file too big for options.memory_limit().
+MeshFile read_mesh_file(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace valgus

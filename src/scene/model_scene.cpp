@@ -49,8 +49,8 @@ bool is_model_file(const std::string& path) {
   return ext == ".gltf" || ext == ".glb" || ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
-Scene load_model_scene(const std::string& path) {
-  MeshFile file = read_mesh_file(path);
+Scene load_model_scene(const std::string& path, const LoadOptions& options) {
+  MeshFile file = read_mesh_file(path, options);
   Scene scene;
   scene.width = 800;
   scene.height = 600;

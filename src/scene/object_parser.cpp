@@ -70,8 +70,8 @@ MeshFile parse_inline_mesh(const json::Node& node) {
 class ObjectParser {
  public:
   ObjectParser(const ObjectDefaults& defaults, const std::map<std::string, std::uint32_t>& materials,
-               const fs::path& base_dir, Scene& scene)
-      : defaults_(defaults), materials_(materials), base_dir_(base_dir), scene_(scene) {}
+               const fs::path& base_dir, const LoadOptions& options, Scene& scene)
+      : defaults_(defaults), materials_(materials), base_dir_(base_dir), options_(options), scene_(scene) {}
 
   void parse(const json::Node& node) {
     const json::Object obj(node, {"mesh", "material", "shading", "normals", "translate", "rotate", "scale"});
@@ -156,7 +156,7 @@ class ObjectParser {
     auto it = files_.find(key);
     if (it == files_.end()) {
       try {
-        it = files_.emplace(key, LoadedFile{read_mesh_file(path.string()), std::nullopt}).first;
+        it = files_.emplace(key, LoadedFile{read_mesh_file(path.string(), options_), std::nullopt}).first;
       } catch (const Error& e) {
         node.fail(e.what());
       }
@@ -190,6 +190,7 @@ class ObjectParser {
   const ObjectDefaults& defaults_;
   const std::map<std::string, std::uint32_t>& materials_;
   const fs::path& base_dir_;
+  const LoadOptions& options_;
   Scene& scene_;
   std::optional<std::uint32_t> default_material_;
   std::map<std::string, LoadedFile> files_;
@@ -201,8 +202,8 @@ class ObjectParser {
 
 void parse_objects(const json::Node& objects, const ObjectDefaults& defaults,
                    const std::map<std::string, std::uint32_t>& materials, const fs::path& base_dir,
-                   Scene& scene) {
-  ObjectParser parser(defaults, materials, base_dir, scene);
+                   const LoadOptions& options, Scene& scene) {
+  ObjectParser parser(defaults, materials, base_dir, options, scene);
   const std::vector<json::Node> elements = objects.elements();
   parser.count_file_uses(elements);
   for (const json::Node& node : elements) parser.parse(node);

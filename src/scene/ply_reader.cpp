@@ -1,6 +1,10 @@
 #include "scene/ply_reader.h"
 
+#include "io/input_file.h"
+
 #include <valgus/error.h>
+
+#include <algorithm>
 
 #include <bit>
 #include <charconv>
@@ -215,8 +219,10 @@ int find_property(const Element& e, const char* name) {
 
 class PlyParser {
  public:
-  PlyParser(const std::string& path, const std::string& bytes)
-      : fail_(path), header_(parse_header(bytes, fail_)), body_(bytes, header_, fail_) {}
+  PlyParser(const std::string& path, const std::string& bytes, std::uint64_t max_memory)
+      : fail_(path), header_(parse_header(bytes, fail_)), body_(bytes, header_, fail_) {
+    check_counts(max_memory);
+  }
 
   MeshFile run() {
     for (const Element& e : header_.elements) {
@@ -234,8 +240,43 @@ class PlyParser {
     return e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
   }
 
-  // Never trust a header count for allocation: each item takes at least one
-  // byte, so a count beyond the bytes left is a truncated (or lying) file.
+  // Never trust a header count for allocation: before anything is read, all
+  // elements together must fit the body, at one byte per item at least (a
+  // 2^31-vertex header on a tiny file fails here, in microseconds), and what
+  // the mesh will hold must fit the memory limit. Only one vertex element:
+  // the renderer needs one normal per position, and a second element could
+  // lack them.
+  void check_counts(std::uint64_t max_memory) const {
+    long double items = 0, memory = 0;
+    bool have_vertices = false;
+    for (const Element& e : header_.elements) {
+      // An element without properties takes no bytes, yet would be looped
+      // over count times.
+      if (e.properties.empty() && e.count > 0) fail_("element " + e.name + " has no properties");
+      items += static_cast<long double>(e.count);
+      if (e.name == "vertex") {
+        if (have_vertices) fail_("more than one vertex element");
+        have_vertices = true;
+        memory += static_cast<long double>(e.count) * 24;  // position and normal
+      } else if (e.name == "face" || e.name == "tristrips") {
+        memory += static_cast<long double>(e.count) * 16;  // at least one triangle and its material
+      }
+    }
+    if (items > static_cast<long double>(body_.remaining())) {
+      std::string counts;
+      for (const Element& e : header_.elements) {
+        counts += (counts.empty() ? "" : " and ") + std::to_string(e.count) + " " + e.name;
+      }
+      fail_("truncated: the header announces " + counts + " items but only " +
+            std::to_string(body_.remaining()) + " bytes follow");
+    }
+    if (memory > static_cast<long double>(max_memory)) {
+      fail_("the header's counts would need about " + format_bytes(static_cast<std::uint64_t>(memory)) +
+            ", more than the memory limit of " + format_bytes(max_memory) + " (--max-memory)");
+    }
+  }
+
+  // Each element is checked again when reached, against what is left.
   void reserve_for(const Element& e) {
     if (e.count > body_.remaining()) {
       fail_("truncated: the header announces " + std::to_string(e.count) + " " + e.name +
@@ -364,6 +405,8 @@ class PlyParser {
 
 }  // namespace
 
-MeshFile read_ply(const std::string& path, const std::string& bytes) { return PlyParser(path, bytes).run(); }
+MeshFile read_ply(const std::string& path, const std::string& bytes, std::uint64_t max_memory) {
+  return PlyParser(path, bytes, max_memory).run();
+}
 
 }  // namespace valgus

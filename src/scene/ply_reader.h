@@ -5,6 +5,7 @@
 // silently invents data for others.
 #include "scene/mesh_file.h"
 
+#include <cstdint>
 #include <string>
 
 namespace valgus {
@@ -13,7 +14,9 @@ namespace valgus {
 // the `face` element (polygons split into fans) and/or `tristrips`
 // (vertex_indices with -1 restarts, alternating winding). Other elements and
 // properties are skipped. Throws valgus::Error "path: ..." for a malformed
-// header, a truncated body, bad numbers or out-of-range indices.
-MeshFile read_ply(const std::string& path, const std::string& bytes);
+// header, more than one vertex element, counts the body's bytes cannot hold
+// or whose mesh would need more than `max_memory` bytes, a truncated body,
+// bad numbers or out-of-range indices.
+MeshFile read_ply(const std::string& path, const std::string& bytes, std::uint64_t max_memory);
 
 }  // namespace valgus

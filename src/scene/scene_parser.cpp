@@ -1,6 +1,7 @@
 // parse_scene / load_scene: the top level of the JSON scene file
 // (docs/scene-format.md), image and camera; the rest is in scene_parts.h.
 #include "scene/file_access.h"
+#include "scene/limits.h"
 #include "scene/scene_parts.h"
 #include "scene/scene_values.h"
 
@@ -12,6 +13,12 @@ namespace valgus {
 namespace {
 
 constexpr std::int64_t kMaxImageSide = 16384;
+
+void check_count(const json::Node& node, std::size_t limit, const char* what) {
+  if (node.json().size() > limit) {
+    node.fail(std::to_string(node.json().size()) + " " + what + ", more than the limit of " + std::to_string(limit));
+  }
+}
 
 int image_side(const json::Node& node) {
   const std::int64_t v = node.integer();
@@ -63,7 +70,7 @@ Camera parse_camera(const json::Node& node) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& json_text, const std::string& origin) {
+Scene parse_scene(const std::string& json_text, const std::string& origin, const LoadOptions& options) {
   const json::Json doc = json::parse(json_text, origin);
   const json::Node root(doc, "", origin);
   const json::Object top(root, {"image", "camera", "ambient", "shading", "normals", "lights", "materials",
@@ -78,21 +85,26 @@ Scene parse_scene(const std::string& json_text, const std::string& origin) {
   if (auto n = top.get("normals")) defaults.normals = scene_values::normal_weighting(*n);
 
   if (auto n = top.get("lights")) {
+    check_count(*n, limits::kMaxLights, "lights");
     for (const json::Node& light : n->elements()) scene.lights.push_back(scene_parts::parse_light(light));
   }
   std::map<std::string, std::uint32_t> names;
   if (auto n = top.get("materials")) {
+    check_count(*n, limits::kMaxMaterials, "materials");
     for (const auto& [name, node] : n->members()) {
       names.emplace(name, static_cast<std::uint32_t>(scene.materials.size()));
       scene.materials.push_back(scene_parts::parse_material(node, name));
     }
   }
   if (auto n = top.get("objects")) {
-    scene_parts::parse_objects(*n, defaults, names, std::filesystem::path(origin).parent_path(), scene);
+    scene_parts::parse_objects(*n, defaults, names, std::filesystem::path(origin).parent_path(), options,
+                              scene);
   }
   return scene;
 }
 
-Scene load_scene(const std::string& path) { return parse_scene(read_file(path), path); }
+Scene load_scene(const std::string& path, const LoadOptions& options) {
+  return parse_scene(read_file(path, options), path, options);
+}
 
 }  // namespace valgus

@@ -3,6 +3,7 @@
 #include "scene/json_node.h"
 
 #include <valgus/scene.h>
+#include <valgus/scene_io.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -24,6 +25,6 @@ struct ObjectDefaults {
 // indices in scene.materials; mesh paths are relative to `base_dir`.
 void parse_objects(const json::Node& objects, const ObjectDefaults& defaults,
                    const std::map<std::string, std::uint32_t>& materials,
-                   const std::filesystem::path& base_dir, Scene& scene);
+                   const std::filesystem::path& base_dir, const LoadOptions& options, Scene& scene);
 
 }  // namespace valgus::scene_parts

@@ -149,7 +149,7 @@ TEST(ColorCommand, SpectrumBadFiles) {
   }
   const auto missing = run_valgus("color spectrum /nonexistent/none.csv");
   EXPECT_EQ(missing.status, 1);
-  EXPECT_NE(missing.output.find("/nonexistent/none.csv: cannot open"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/none.csv: no such file"), std::string::npos) << missing.output;
 }
 
 TEST(ColorCommand, SpectrumBadOptions) {

@@ -90,7 +90,7 @@ TEST(ColorSpectralCsv, MissingFileAndWrongColumnCount) {
     load_spectral_csv("/nonexistent/x.csv");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.csv: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.csv: no such file"), std::string::npos);
   }
   // The observer table has three value columns, not one.
   EXPECT_THROW(load_spectrum_csv(data_path("spectra/cie1931_2deg_xyz_1nm.csv")), Error);

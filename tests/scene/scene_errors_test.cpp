@@ -177,9 +177,10 @@ INSTANTIATE_TEST_SUITE_P(Scene, SceneErrors, testing::ValuesIn(kBad),
                          [](const testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 
 TEST(SceneErrorsDeep, DeepNestingIsAnErrorNotACrash) {
+  // The document is depth 1, the k-th "[" (column 11 + k) depth k + 1.
   const std::size_t depth = 100000;
   const std::string text = R"({"lights": )" + std::string(depth, '[') + std::string(depth, ']') + "}";
-  test::error_of([&] { parse_scene(text, "scene.json"); }, {"scene.json: lights[0]: expected an object, got an array"});
+  test::error_of([&] { parse_scene(text, "scene.json"); }, {"scene.json:1:267: JSON nested deeper than 256 levels"});
   // A duplicate key deep down is named with its whole path.
   std::string nested = "{\"x\": ";
   for (int i = 0; i < 3; ++i) nested += R"({"a": [)";
