@@ -24,6 +24,22 @@ std::string listing(const fs::path& dir) {
   return names;
 }
 
+// A cap on the command's address space, so that a regression fails instead
+// of eating the machine's memory; not under AddressSanitizer, whose shadow
+// memory needs terabytes of address space.
+#if defined(__SANITIZE_ADDRESS__)
+#define VALGUS_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VALGUS_ASAN 1
+#endif
+#endif
+#ifdef VALGUS_ASAN
+const std::string kMemoryCap = "";
+#else
+const std::string kMemoryCap = "ulimit -v 2000000; ";
+#endif
+
 // Status 1, one line on stderr starting with `message`, no image left.
 void expect_one_line_error(const testing::RenderRun& r, const std::string& message, const fs::path& dir) {
   EXPECT_EQ(r.status, 1) << r.err;
@@ -85,7 +101,7 @@ TEST(HostileFiles, SpectrumFromFifoOrDeviceIsRefused) {
   const fs::path dir = testing::temp_dir("hostile-fifo");
   ASSERT_EQ(mkfifo((dir / "s.csv").c_str(), 0644), 0);
   for (const std::string& file : {(dir / "s.csv").string(), std::string("/dev/zero")}) {
-    const auto r = run_shell("ulimit -v 2000000; timeout 20 " + std::string(VALGUS_BINARY) + " color spectrum " +
+    const auto r = run_shell(kMemoryCap + "timeout 20 " + std::string(VALGUS_BINARY) + " color spectrum " +
                              shell_quote(file) + " 2>&1");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_EQ(r.output, "valgus: " + file + ": is not a regular file\n");
@@ -93,7 +109,7 @@ TEST(HostileFiles, SpectrumFromFifoOrDeviceIsRefused) {
 }
 
 TEST(HostileFiles, ConvertFromEndlessStdinStops) {
-  const auto r = run_shell("ulimit -v 2000000; timeout 20 " + std::string(VALGUS_BINARY) +
+  const auto r = run_shell(kMemoryCap + "timeout 20 " + std::string(VALGUS_BINARY) +
                            " color convert --from srgb --to xyz < /dev/zero 2>&1");
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_EQ(r.output, "valgus: stdin line 1: longer than 4096 characters\n");

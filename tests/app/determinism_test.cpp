@@ -1,0 +1,56 @@
+// Issue 9: the same input gives the same bytes whatever the thread count.
+// Every example scene is rendered with --threads 1 and --threads 2, to PNG
+// (8-bit codes) and to EXR (the linear floats, which would show a
+// difference in any bit); the files must be identical. Run twice with 2
+// threads as well: the work split between threads changes run to run.
+#include "app/cli.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace valgus {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> example_scenes() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(testing::source_path("examples"))) {
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  }
+  return names;
+}
+
+class Determinism : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Determinism, SameBytesForOneAndTwoThreads) {
+  const fs::path dir = testing::temp_dir("determinism-" + GetParam());
+  const std::string scene = testing::shell_quote(testing::source_path("examples/" + GetParam() + ".json"));
+  for (const char* ext : {".png", ".exr"}) {
+    std::vector<std::string> bytes;
+    for (const char* run : {"1", "2", "2"}) {
+      const fs::path out = dir / (std::string("t") + run + "-" + std::to_string(bytes.size()) + ext);
+      const auto r = testing::run_valgus("render " + scene + " --threads " + run + " -o " + out.string());
+      ASSERT_EQ(r.status, 0) << r.output;
+      bytes.push_back(testing::read_bytes(out));
+    }
+    ASSERT_FALSE(bytes[0].empty());
+    EXPECT_TRUE(bytes[0] == bytes[1]) << GetParam() << ext << ": 1 and 2 threads differ";
+    EXPECT_TRUE(bytes[1] == bytes[2]) << GetParam() << ext << ": two runs with 2 threads differ";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, Determinism, ::testing::ValuesIn(example_scenes()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace valgus
