@@ -16,6 +16,21 @@ if(VALGUS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${VALGUS_CCACHE})
 endif()
 
+# Sanitizer builds (docs/robustness.md): VALGUS_SANITIZE instruments
+# everything with AddressSanitizer + UBSan (gcc or clang); VALGUS_FUZZ (clang
+# only) also adds libFuzzer's coverage and builds the fuzz/ targets. Both live
+# in their own build folder (build-asan), never in the release build.
+option(VALGUS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(VALGUS_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(VALGUS_SANITIZE OR VALGUS_FUZZ)
+  set(VALGUS_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(VALGUS_FUZZ)
+    list(APPEND VALGUS_SANITIZERS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${VALGUS_SANITIZERS} -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -78,6 +93,10 @@ if(VALGUS_TESTS)
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
   target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb GTest::gtest_main)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(VALGUS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 option(VALGUS_BENCH "Build the benchmarks and the llvmpipe reference" OFF)

@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo test bench clean
+.PHONY: all deps build demo test sanitize fuzz bench clean
 
 all: build
 
@@ -21,6 +21,16 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The tests again under AddressSanitizer + UBSan (clang-14, build-asan),
+# then 20 s of each fuzz target (docs/robustness.md).
+sanitize: deps
+	JOBS=$(JOBS) bash scripts/sanitize.sh
+
+# Each fuzz target for FUZZ_SECONDS (default 60); fails on any crash.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	JOBS=$(JOBS) FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/fuzz.sh
+
 bench:
 	@bash scripts/install-deps.sh --bench
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DVALGUS_BENCH=ON > /dev/null
@@ -28,4 +38,4 @@ bench:
 	bash bench/run.sh $(BUILD)
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-asan out
