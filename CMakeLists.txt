@@ -21,15 +21,16 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Freetype REQUIRED)
 
 # The library: one folder per stage of the data flow (docs/design.md).
-# Leaves (color, geometry, shading, image) never include raster, scene or app.
+# Leaves (color, geometry, shading, image, texture) never include raster, scene or app.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
-  src/scene/*.cpp src/raster/*.cpp)
+  src/texture/*.cpp src/scene/*.cpp src/raster/*.cpp)
 add_library(valgus STATIC ${VALGUS_SOURCES})
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
 # blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.
@@ -55,7 +56,7 @@ target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
 set_property(SOURCE src/color/data.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   VALGUS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(valgus PUBLIC glm::glm
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG
           OpenEXR::OpenEXR TBB::tbb Freetype::Freetype)
 
 file(GLOB VALGUS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
@@ -76,7 +77,7 @@ if(VALGUS_TESTS)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
-  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb GTest::gtest_main)
+  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG GTest::gtest_main)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -35,6 +35,8 @@ struct SrgbImage {
 // IEC 61966-2-1 sRGB transfer function on [0, 1] (input clamped).
 float srgb_encode(float linear);
 float srgb_decode(float encoded);
+// The same decoding in double, unclamped: for tables computed once.
+double srgb_decode_exact(double encoded);
 // The 8-bit code nearest to 255 * srgb_encode(linear), halves rounded up,
 // exact for every float (not merely to float precision): clamped to [0, 1],
 // NaN taken as 0.

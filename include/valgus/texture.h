@@ -71,7 +71,9 @@ struct Texture {
   // light for sRGB colour, code / max code for linear data.
   TextureEncoding encoding = TextureEncoding::linear;
   // Level 0 is the image; each next level halves both sizes (rounding down,
-  // never below 1) down to 1 x 1. Built in linear light with a 2 x 2 box filter.
+  // never below 1) down to 1 x 1, built in linear light with a box filter
+  // over each texel's footprint (make_texture). Only level 0 when the
+  // sampler's minification filter uses no mipmaps.
   std::vector<TextureLevel> levels;
   Sampler sampler;
 };
@@ -112,5 +114,83 @@ struct MaterialTextures {
   TextureRef& operator[](TextureSlot s) { return slots[static_cast<std::size_t>(s)]; }
   const TextureRef& operator[](TextureSlot s) const { return slots[static_cast<std::size_t>(s)]; }
 };
+
+// ---- Decoding ---------------------------------------------------------------
+
+// An image's stored codes as the file holds them, before any interpretation:
+// width * height * channels samples, row-major from the top row, each of
+// `bit_depth` 8 (one byte) or 16 (native-endian std::uint16_t in two bytes).
+// Palette images are expanded to RGB(A), grey below 8 bits to 8 bits, a tRNS
+// chunk to an alpha channel.
+struct DecodedImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  int bit_depth = 8;
+  std::vector<std::uint8_t> samples;
+};
+
+// Largest image decoded: sides up to 16384 and at most 2^25 texels (a
+// 32-bit-float RGBA level 0 of 512 MiB), checked from the header before any
+// texel is allocated.
+inline constexpr int kMaxTextureSide = 16384;
+inline constexpr std::int64_t kMaxTextureTexels = std::int64_t{1} << 25;
+
+// Decodes a PNG (libpng: 1/2/4/8/16-bit grey, grey+alpha, RGB, RGBA,
+// palette) or a baseline/progressive JPEG (libjpeg-turbo: grey or YCbCr),
+// recognised by their signatures, from bytes in memory. `name` starts each
+// error: throws valgus::Error "name: what" for a corrupt or truncated file,
+// an image too large, or any other format (KTX2 is named as such).
+DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size, const std::string& name);
+
+// ---- Building ----------------------------------------------------------------
+
+// IEC 61966-2-1 decoding of code / max_code, evaluated in double and rounded
+// once to float: the exact formula, no table approximation.
+float srgb_code_to_linear(unsigned code, unsigned max_code);
+
+// Level 0 from the codes (sRGB colour decoded to linear light, linear data
+// and alpha scaled by 1 / max code), then the mip chain when the sampler
+// needs one.
+Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const Sampler& sampler,
+                     std::string source);
+
+// The level below `level`: max(1, floor(w/2)) x max(1, floor(h/2)). Each new
+// texel is the average of the parent texels under its footprint, weighted by
+// the area each covers: for even sizes a 2 x 2 box, for an odd size each new
+// texel spans 2 + 1/w' parent texels (a 3-texel support with partial end
+// weights), so no parent texel is dropped and the mean is kept.
+TextureLevel next_mip_level(const TextureLevel& level, int channels);
+
+// ---- Sampling -----------------------------------------------------------------
+
+// The texel index along one axis for an integer coordinate i (which may lie
+// outside [0, size)), as OpenGL 4.6 section 8.14.2 (table 8.20) defines it:
+// repeat: i mod size; clamp_to_edge: clamp(i, 0, size - 1); mirrored_repeat:
+// (size - 1) - mirror((i mod 2 size) - size), mirror(a) = a >= 0 ? a : -(1 + a).
+int wrap_texel(std::int64_t i, int size, TextureWrap wrap);
+
+// The level of detail, OpenGL 4.6 section 8.14.1: with u = s * width and
+// v = t * height (texel units of level 0), the scale factor
+//   rho = max( sqrt((du/dx)^2 + (dv/dx)^2), sqrt((du/dy)^2 + (dv/dy)^2) )
+// and lambda = log2(rho). duv_dx, duv_dy are the derivatives of the texture
+// coordinates (s, t) per pixel along x and y. -infinity when both are zero.
+float texture_lod(const Texture& texture, glm::vec2 duv_dx, glm::vec2 duv_dy);
+
+// One filtered texel, at texture coordinates uv (glTF convention, texel
+// centres at (i + 1/2) / width) and level of detail lambda, filtered as the
+// texture's sampler says (OpenGL 4.6 sections 8.14 - 8.14.3: magnification
+// when lambda <= c, c = 0.5 for linear magnification with a
+// nearest_mipmap_* minification filter, else 0). Returns linear RGBA: grey
+// is spread over RGB, missing alpha is 1. Non-finite uv sample texel 0.
+glm::vec4 sample_texture(const Texture& texture, glm::vec2 uv, float lambda);
+
+// KHR_texture_transform: uv' = offset + R * (scale * uv) with
+// R = [[cos r, sin r], [-sin r, cos r]] (rows), the extension's
+// translation * rotation * scale matrix written out.
+glm::vec2 apply_texture_transform(const TextureTransform& transform, glm::vec2 uv);
+// The same map's linear part, for derivatives: d(uv') = R * (scale * d(uv)).
+// Transform duv_dx and duv_dy with it before texture_lod.
+glm::vec2 transform_texture_derivative(const TextureTransform& transform, glm::vec2 duv);
 
 }  // namespace valgus

@@ -17,8 +17,11 @@ float srgb_encode(float linear) {
 }
 
 float srgb_decode(float encoded) {
-  const float v = std::clamp(encoded, 0.0f, 1.0f);
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  return static_cast<float>(srgb_decode_exact(std::clamp(double(encoded), 0.0, 1.0)));
+}
+
+double srgb_decode_exact(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
 }
 
 SrgbCodeTable::SrgbCodeTable() {
@@ -26,8 +29,7 @@ SrgbCodeTable::SrgbCodeTable() {
   for (int k = 1; k <= 255; ++k) {
     // Linear value whose encoding is exactly (k - 1/2) / 255, in double
     // (the segments meet between codes 10 and 11, far from any step).
-    const double e = (k - 0.5) / 255.0;
-    const double t = e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+    const double t = srgb_decode_exact((k - 0.5) / 255.0);
     float f = static_cast<float>(t);
     if (double(f) < t) f = std::nextafter(f, 2.0f);
     threshold_[k] = f;

@@ -1,0 +1,102 @@
+// JPEG through libjpeg-turbo, from memory. libjpeg's error_exit must not
+// return; it longjmps back here with the library's own message kept.
+#include "texture/decoders.h"
+
+#include <valgus/error.h>
+
+#include <cstdio>  // jpeglib.h needs FILE and size_t declared first
+#include <jpeglib.h>
+#include <jerror.h>
+
+#include <csetjmp>
+#include <vector>
+
+namespace valgus {
+namespace {
+
+struct JpegErrors {
+  jpeg_error_mgr manager;  // first, so that libjpeg's pointer is ours too
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX];
+};
+
+[[noreturn]] void fail(j_common_ptr info) {
+  auto* errors = reinterpret_cast<JpegErrors*>(info->err);
+  errors->manager.format_message(info, errors->message);
+  std::longjmp(errors->jump, 1);
+}
+
+void ignore_message(j_common_ptr, int) {}
+
+enum class Outcome { ok, corrupt, unsupported_colour, too_large };
+
+Outcome decode(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std::uint8_t* bytes, std::size_t size,
+               DecodedImage& out, std::vector<JSAMPROW>& rows) {
+  if (setjmp(errors.jump)) return Outcome::corrupt;
+  jpeg_create_decompress(&jpeg);
+  jpeg_mem_src(&jpeg, bytes, static_cast<unsigned long>(size));
+  jpeg_read_header(&jpeg, TRUE);
+  if (jpeg.image_width > kMaxTextureSide || jpeg.image_height > kMaxTextureSide ||
+      std::int64_t{jpeg.image_width} * jpeg.image_height > kMaxTextureTexels) {
+    out.width = static_cast<int>(jpeg.image_width);
+    out.height = static_cast<int>(jpeg.image_height);
+    return Outcome::too_large;
+  }
+  // Grey stays grey; YCbCr and RGB become RGB. CMYK/YCCK (Adobe) JPEGs have
+  // no meaning as a glTF texture.
+  if (jpeg.jpeg_color_space == JCS_GRAYSCALE) {
+    jpeg.out_color_space = JCS_GRAYSCALE;
+  } else if (jpeg.jpeg_color_space == JCS_YCbCr || jpeg.jpeg_color_space == JCS_RGB) {
+    jpeg.out_color_space = JCS_RGB;
+  } else {
+    return Outcome::unsupported_colour;
+  }
+  jpeg_start_decompress(&jpeg);
+  out.width = static_cast<int>(jpeg.output_width);
+  out.height = static_cast<int>(jpeg.output_height);
+  out.channels = jpeg.output_components;
+  out.bit_depth = 8;
+  const std::size_t row_bytes = std::size_t(out.width) * out.channels;
+  out.samples.resize(row_bytes * out.height);
+  rows.resize(out.height);
+  for (int y = 0; y < out.height; ++y) rows[y] = out.samples.data() + row_bytes * y;
+  while (jpeg.output_scanline < jpeg.output_height) {
+    const JDIMENSION done = jpeg.output_scanline;
+    if (jpeg_read_scanlines(&jpeg, rows.data() + done, jpeg.output_height - done) == 0) {
+      // libjpeg pads a truncated file with grey and only warns; a texture
+      // that is partly made up is an error for us.
+      errors.manager.format_message(reinterpret_cast<j_common_ptr>(&jpeg), errors.message);
+      return Outcome::corrupt;
+    }
+  }
+  // Other warnings (stray bytes before a marker) leave the picture whole.
+  if (errors.manager.num_warnings > 0 && errors.manager.msg_code == JWRN_JPEG_EOF) {
+    errors.manager.format_message(reinterpret_cast<j_common_ptr>(&jpeg), errors.message);
+    return Outcome::corrupt;
+  }
+  jpeg_finish_decompress(&jpeg);
+  return Outcome::ok;
+}
+
+}  // namespace
+
+DecodedImage decode_jpeg(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
+  jpeg_decompress_struct jpeg{};
+  JpegErrors errors{};
+  jpeg.err = jpeg_std_error(&errors.manager);
+  errors.manager.error_exit = fail;
+  errors.manager.emit_message = ignore_message;
+  DecodedImage out;
+  std::vector<JSAMPROW> rows;
+  const Outcome outcome = decode(jpeg, errors, bytes, size, out, rows);
+  jpeg_destroy_decompress(&jpeg);
+  switch (outcome) {
+    case Outcome::ok: return out;
+    case Outcome::corrupt: throw Error(name + ": corrupt JPEG: " + errors.message);
+    case Outcome::unsupported_colour: throw Error(name + ": JPEG in CMYK/YCCK colour is not supported (only grey and RGB)");
+    case Outcome::too_large: check_image_size(out.width, out.height, name);
+  }
+  throw Error(name + ": JPEG image of size 0");
+}
+
+}  // namespace valgus

@@ -1,0 +1,88 @@
+// PNG through libpng, from memory. libpng reports errors by longjmp; the
+// message is kept and turned into valgus::Error once libpng has unwound.
+#include "texture/decoders.h"
+
+#include <valgus/error.h>
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstring>
+#include <vector>
+
+namespace valgus {
+namespace {
+
+struct PngInput {
+  const std::uint8_t* bytes;
+  std::size_t size;
+  std::size_t offset;
+  std::string error;
+};
+
+[[noreturn]] void fail(png_structp png, png_const_charp message) {
+  static_cast<PngInput*>(png_get_error_ptr(png))->error = message;
+  std::longjmp(png_jmpbuf(png), 1);
+}
+
+void ignore_warning(png_structp, png_const_charp) {}
+
+void read_bytes(png_structp png, png_bytep out, png_size_t count) {
+  auto* in = static_cast<PngInput*>(png_get_io_ptr(png));
+  if (count > in->size - in->offset) png_error(png, "file is truncated");
+  std::memcpy(out, in->bytes + in->offset, count);
+  in->offset += count;
+}
+
+// Everything that may not be jumped over by longjmp (objects with
+// destructors) lives outside the setjmp frame, in the caller.
+bool decode(png_structp png, png_infop info, DecodedImage& out, std::vector<png_bytep>& rows,
+            const std::string& name) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_info(png, info);
+  check_image_size(png_get_image_width(png, info), png_get_image_height(png, info), name);
+  png_set_palette_to_rgb(png);
+  png_set_expand_gray_1_2_4_to_8(png);
+  png_set_tRNS_to_alpha(png);
+  if (png_get_bit_depth(png, info) == 16) png_set_swap(png);  // PNG is big-endian; we keep native order
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  out.width = static_cast<int>(png_get_image_width(png, info));
+  out.height = static_cast<int>(png_get_image_height(png, info));
+  out.channels = png_get_channels(png, info);
+  out.bit_depth = png_get_bit_depth(png, info);
+  const std::size_t row_bytes = png_get_rowbytes(png, info);
+  out.samples.resize(row_bytes * out.height);
+  rows.resize(out.height);
+  for (int y = 0; y < out.height; ++y) rows[y] = out.samples.data() + row_bytes * y;
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  return true;
+}
+
+}  // namespace
+
+DecodedImage decode_png(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
+  PngInput in{bytes, size, 0, {}};
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &in, fail, ignore_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    throw Error(name + ": out of memory starting the PNG decoder");
+  }
+  png_set_read_fn(png, &in, read_bytes);
+  DecodedImage out;
+  std::vector<png_bytep> rows;
+  bool ok = false;
+  try {
+    ok = decode(png, info, out, rows, name);
+  } catch (...) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    throw;
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  if (!ok) throw Error(name + ": corrupt PNG: " + in.error);
+  return out;
+}
+
+}  // namespace valgus

@@ -1,0 +1,106 @@
+// Mip levels and level 0 against values worked by hand: the sRGB formula of
+// IEC 61966-2-1 in double for every code, box-filter means, odd sizes.
+#include "texture/texture_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace valgus {
+namespace {
+
+// IEC 61966-2-1, written here from the standard for the test.
+double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
+DecodedImage codes_image(int width, int height, int channels, std::vector<std::uint8_t> codes) {
+  DecodedImage image;
+  image.width = width;
+  image.height = height;
+  image.channels = channels;
+  image.bit_depth = 8;
+  image.samples = std::move(codes);
+  return image;
+}
+
+TEST(TextureMipmap, SrgbDecodeOfEveryEightBitCode) {
+  std::vector<std::uint8_t> codes(256);
+  for (int c = 0; c < 256; ++c) codes[c] = static_cast<std::uint8_t>(c);
+  const Texture t = make_texture(codes_image(256, 1, 1, codes), TextureEncoding::srgb, Sampler{}, "codes");
+  for (int c = 0; c < 256; ++c) {
+    const float want = static_cast<float>(srgb_to_linear(c / 255.0));
+    EXPECT_EQ(t.levels[0].texels[c], want) << c;
+    EXPECT_EQ(srgb_code_to_linear(c, 255), want) << c;
+  }
+  // Spot values from the formula worked by hand: 10/255 lies on the linear
+  // segment (0.0392157 / 12.92), 128/255 on the power one.
+  EXPECT_NEAR(t.levels[0].texels[10], 0.0030353, 1e-7);
+  EXPECT_NEAR(t.levels[0].texels[128], 0.2158605, 1e-7);
+  // Linear data is only scaled.
+  const Texture data = make_texture(codes_image(256, 1, 1, codes), TextureEncoding::linear, Sampler{}, "codes");
+  EXPECT_EQ(data.levels[0].texels[128], static_cast<float>(128 / 255.0));
+}
+
+TEST(TextureMipmap, AlphaStaysLinearInSrgbTextures) {
+  const Texture t = make_texture(codes_image(1, 1, 4, {128, 128, 128, 128}), TextureEncoding::srgb, Sampler{}, "x");
+  EXPECT_EQ(t.levels[0].texels[0], static_cast<float>(srgb_to_linear(128 / 255.0)));
+  EXPECT_EQ(t.levels[0].texels[3], static_cast<float>(128 / 255.0));
+}
+
+TEST(TextureMipmap, SixteenBitCodes) {
+  DecodedImage image;
+  image.width = 2;
+  image.height = 1;
+  image.channels = 1;
+  image.bit_depth = 16;
+  const std::uint16_t codes[2] = {0, 32768};
+  image.samples.resize(4);
+  std::memcpy(image.samples.data(), codes, 4);
+  const Texture t = make_texture(image, TextureEncoding::srgb, Sampler{}, "x");
+  EXPECT_EQ(t.levels[0].texels[1], static_cast<float>(srgb_to_linear(32768 / 65535.0)));
+}
+
+TEST(TextureMipmap, ChainDownToOneByOneInLinearLight) {
+  // 4 x 2 sRGB: codes 0 and 255 alternate; level 1 (2 x 1) averages light:
+  // 0.5, not the code-space mean 127.5 (which would be linear 0.2122).
+  const Texture t = make_texture(codes_image(4, 2, 1, {0, 255, 0, 255, 255, 0, 255, 0}), TextureEncoding::srgb,
+                                 Sampler{}, "x");
+  ASSERT_EQ(t.levels.size(), 3u);  // 4x2, 2x1, 1x1
+  EXPECT_EQ(t.levels[1].width, 2);
+  EXPECT_EQ(t.levels[1].height, 1);
+  EXPECT_FLOAT_EQ(t.levels[1].texels[0], 0.5f);
+  EXPECT_FLOAT_EQ(t.levels[1].texels[1], 0.5f);
+  EXPECT_EQ(t.levels[2].width, 1);
+  EXPECT_FLOAT_EQ(t.levels[2].texels[0], 0.5f);
+  // No chain when the sampler never minifies through mipmaps.
+  Sampler plain;
+  plain.min = MinFilter::linear;
+  EXPECT_EQ(make_texture(codes_image(4, 2, 1, std::vector<std::uint8_t>(8)), TextureEncoding::srgb, plain, "x")
+                .levels.size(), 1u);
+}
+
+TEST(TextureMipmap, OddSizesKeepEveryTexel) {
+  // 3 x 3 -> 1 x 1: the mean of all nine.
+  TextureLevel l3{3, 3, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+  const TextureLevel n3 = next_mip_level(l3, 1);
+  EXPECT_EQ(n3.width, 1);
+  EXPECT_EQ(n3.height, 1);
+  EXPECT_FLOAT_EQ(n3.texels[0], 5.0f);
+  // 5 x 1 -> 2 x 1: footprints [0, 2.5) and [2.5, 5): weights 0.4 0.4 0.2 / 0.2 0.4 0.4.
+  TextureLevel l5{5, 1, {10, 20, 30, 40, 50}};
+  const TextureLevel n5 = next_mip_level(l5, 1);
+  ASSERT_EQ(n5.width, 2);
+  EXPECT_FLOAT_EQ(n5.texels[0], 0.4f * 10 + 0.4f * 20 + 0.2f * 30);  // 18
+  EXPECT_FLOAT_EQ(n5.texels[1], 0.2f * 30 + 0.4f * 40 + 0.4f * 50);  // 42
+  // 2 x 2 two channels: per-channel means.
+  TextureLevel l2{2, 2, {1, 10, 2, 20, 3, 30, 4, 40}};
+  const TextureLevel n2 = next_mip_level(l2, 2);
+  EXPECT_FLOAT_EQ(n2.texels[0], 2.5f);
+  EXPECT_FLOAT_EQ(n2.texels[1], 25.0f);
+  // 1 x 3 -> 1 x 1.
+  TextureLevel l13{1, 3, {3, 6, 9}};
+  EXPECT_FLOAT_EQ(next_mip_level(l13, 1).texels[0], 6.0f);
+}
+
+}  // namespace
+}  // namespace valgus
