@@ -43,4 +43,16 @@ struct Mesh {
 // nothing; a vertex touched only by degenerate faces gets (0, 0, 1).
 void compute_vertex_normals(Mesh& mesh, NormalWeighting weighting);
 
+// Fills mesh.tangents from the normals and the UV set `texcoord` (0 or 1) by
+// MikkTSpace's rules (src/geometry/vertex_tangents.cpp): per-face tangents
+// from the UV derivatives, projected on each vertex's tangent plane,
+// angle-weighted, handedness from the bitangent. Vertices used by faces of
+// both handednesses (mirrored UVs) are split, so the mesh may gain vertices
+// (every per-vertex array is extended alike; triangles are remapped).
+// Vertices no face with proper UVs touches get a unit tangent orthogonal to
+// their normal and w = +1. Does nothing when the normals or that UV set are
+// missing. The tangents are in the mesh's space: a transform M carries xyz by
+// M (renormalised) and multiplies w by sign(det M).
+void compute_vertex_tangents(Mesh& mesh, std::uint32_t texcoord = 0);
+
 }  // namespace valgus
