@@ -1,11 +1,18 @@
 // `valgus render INPUT [-o OUT]`: a JSON scene file or a mesh file to an
 // image. With --repeat N the scene is loaded once and rendered N times, each
 // frame running the whole pipeline; --stats-json times the frames only.
+// With --frames A:B the scene's animated camera is rendered at frames A to B
+// (inclusive), one numbered file each (-o out_%04d.png).
+// --renderer ray traces the same scene (docs/design.md, "Ray tracing").
 #include "app/commands.h"
+#include "app/frame_range.h"
+#include "app/progress_bar.h"
 
+#include <valgus/camera_path.h>
 #include <valgus/error.h>
 #include <valgus/render.h>
 #include <valgus/scene_io.h>
+#include <valgus/trace.h>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +38,13 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  std::string frames;  // "A:B", empty for a still
+  std::string renderer = "raster";
+  bool shadows = false;
+  int shadow_samples = 16;
+  int spp = 1;
+  int max_depth = 8;
+  bool quiet = false;
 };
 
 double peak_rss_mb() {
@@ -59,9 +73,35 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
   return ms;
 }
 
+std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
+                                 TraceStats& stats) {
+  ProgressBar bar(!args.quiet);
+  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+  Image image;
+  std::vector<double> ms;
+  for (int i = 0; i < args.repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    tracer.render(scene, image, &stats);
+    const auto end = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  }
+  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+  return ms;
+}
+
 void run(const RenderArgs& args) {
-  const std::string output =
-      args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
+  const std::string stem = std::filesystem::path(args.input).stem().string();
+  if (!args.frames.empty()) {
+    const FrameRange range = parse_frame_range(args.frames);
+    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
+    check_frame_pattern(pattern);
+    Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+    if (args.width) scene.width = args.width;
+    if (args.height) scene.height = args.height;
+    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    return;
+  }
+  const std::string output = args.output.empty() ? stem + ".png" : args.output;
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
@@ -70,8 +110,12 @@ void run(const RenderArgs& args) {
   if (args.height) scene.height = args.height;
 
   RenderStats stats;
+  TraceStats rays;
   std::vector<double> ms;
-  if (linear) {
+  const bool ray = args.renderer == "ray";
+  if (ray) {
+    ms = trace_frames(args, scene, output, rays);
+  } else if (linear) {
     Image image;
     ms = render_frames(args, scene, output, image, stats);
   } else {
@@ -85,13 +129,21 @@ void run(const RenderArgs& args) {
     const std::size_t n = sorted.size();
     const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
     // ordered_json: the keys in the order issue 2 gives them.
-    const nlohmann::ordered_json line = {{"frames", n},
-                                         {"median_ms", median},
-                                         {"min_ms", sorted.front()},
-                                         {"triangles", stats.triangles_in},
-                                         {"width", scene.width},
-                                         {"height", scene.height},
-                                         {"peak_rss_mb", peak_rss_mb()}};
+    nlohmann::ordered_json line = {{"frames", n},
+                                   {"median_ms", median},
+                                   {"min_ms", sorted.front()},
+                                   {"triangles", stats.triangles_in},
+                                   {"width", scene.width},
+                                   {"height", scene.height},
+                                   {"peak_rss_mb", peak_rss_mb()}};
+    if (ray) {
+      std::uint64_t triangles = 0;
+      for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
+      line["triangles"] = triangles;
+      line["camera_rays"] = rays.camera_rays;
+      line["secondary_rays"] = rays.secondary_rays;
+      line["shadow_rays"] = rays.shadow_rays;
+    }
     std::printf("%s\n", line.dump().c_str());
   }
 }
@@ -109,6 +161,19 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
+  cmd->add_option("--frames", args->frames,
+                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
+      ->excludes("--repeat")->excludes("--stats-json");
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
+      ->check(CLI::IsMember({"raster", "ray"}));
+  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
+      ->check(CLI::Range(0, kMaxTraceDepth));
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->callback([args] { run(*args); });
 }
 
