@@ -36,17 +36,25 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(embree 3 REQUIRED)
 
 # The library: one folder per stage of the data flow (docs/design.md).
-# Leaves (color, geometry, shading, image) never include raster, trace, scene or app;
+# Leaves (color, geometry, shading, image, texture) never include raster, trace, scene or app;
 # raster and trace never include each other.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
-  src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
-  src/scene/*.cpp src/raster/*.cpp src/trace/*.cpp src/io/*.cpp)
+  src/color/*.cpp
+  src/geometry/*.cpp
+  src/shading/*.cpp
+  src/image/*.cpp
+  src/texture/*.cpp
+  src/io/*.cpp
+  src/scene/*.cpp
+  src/raster/*.cpp
+  src/trace/*.cpp)
 # The tables of data/ become one generated source (cmake/embed_data.cmake), so
 # the library reads nothing from the source tree at run time.
 file(GLOB_RECURSE VALGUS_DATA_FILES CONFIGURE_DEPENDS data/*.csv)
@@ -77,7 +85,7 @@ target_include_directories(valgus PUBLIC include PRIVATE src)
 target_compile_options(valgus PRIVATE -Wall -Wextra)
 target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
 target_link_libraries(valgus PUBLIC glm::glm
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG
           OpenEXR::OpenEXR TBB::tbb Freetype::Freetype embree)
 
 file(GLOB VALGUS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
@@ -98,7 +106,7 @@ if(VALGUS_TESTS)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
-  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb GTest::gtest_main)
+  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG GTest::gtest_main)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
 endif()
 
