@@ -24,6 +24,13 @@ find_package(PNG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(SDL2 REQUIRED)
+# Debian's python3 (with python3-numpy and python3-pytest), not whichever
+# python3 comes first on PATH: the module and its tests need that one.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 
 # The library: one folder per stage of the data flow (docs/design.md).
 # Leaves (color, geometry, shading, image) never include raster, scene or app.
@@ -63,7 +70,7 @@ add_executable(valgus_cli ${VALGUS_APP_SOURCES})
 set_target_properties(valgus_cli PROPERTIES OUTPUT_NAME valgus)
 target_include_directories(valgus_cli PRIVATE src)
 target_compile_options(valgus_cli PRIVATE -Wall -Wextra)
-target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb SDL2::SDL2)
 
 option(VALGUS_TESTS "Build the tests" ON)
 if(VALGUS_TESTS)
@@ -71,13 +78,20 @@ if(VALGUS_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE VALGUS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  add_executable(valgus_tests ${VALGUS_TEST_SOURCES})
+  # The viewer's controls are plain code, tested without a window.
+  add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp)
   target_include_directories(valgus_tests PRIVATE src tests)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
   target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb GTest::gtest_main)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
+  # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
+  # where Xvfb, xdotool or ImageMagick is missing.
+  add_test(NAME view_xvfb COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests/view)
+  set_tests_properties(view_xvfb PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "viewer tests skipped"
+    ENVIRONMENT "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
 option(VALGUS_BENCH "Build the benchmarks and the llvmpipe reference" OFF)

@@ -8,5 +8,6 @@ namespace valgus::app {
 
 void add_render_command(CLI::App& app);
 void add_color_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace valgus::app

@@ -1,0 +1,18 @@
+#pragma once
+// `valgus view`: an SDL2 window showing valgus's own software frame, live
+// (docs/view.md for the keys, mouse and choices).
+#include <string>
+
+namespace valgus::app {
+
+struct ViewArgs {
+  std::string input;       // scene file or mesh file
+  std::string screenshot;  // where the screenshot key writes (default <stem>-view.png)
+  int threads = 0;
+};
+
+// Returns when the window is closed. Throws valgus::Error if no window can be
+// opened (no display); a broken scene is shown, not thrown.
+void run_viewer(const ViewArgs& args);
+
+}  // namespace valgus::app

@@ -1,0 +1,307 @@
+"""`valgus view` under Xvfb: the window shows exactly what `valgus render`
+writes for the same camera, keys change what they say, edits of the scene
+file and its meshes show up, a broken scene shows its error and keeps the
+last good frame, and no display is one error line with exit status 1.
+
+Expected pixels are never recorded: each is `valgus render` of a scene file
+written here to say what the viewer should now show (another shading mode,
+one light less, the orbited camera reported by the screenshot key). Window
+pixels are read back with ImageMagick's `import`; input is sent with xdotool.
+Every wait is bounded (WAIT seconds), so a hang fails instead of blocking.
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import time
+
+import pytest
+
+VALGUS = os.environ.get("VALGUS_BINARY", "build/valgus")
+SOURCE = os.environ.get("VALGUS_SOURCE_DIR", ".")
+SPHERE = os.path.join(SOURCE, "examples", "meshes", "sphere.obj")
+WAIT = 20.0
+
+NEEDED = ["Xvfb", "xdotool", "import"]
+MISSING = [tool for tool in NEEDED if shutil.which(tool) is None]
+
+
+def scene(**changes):
+    """A small scene that shows every setting: two lights, a specular
+    material, Gouraud shading, 240 x 180."""
+    s = {
+        "image": {"width": 240, "height": 180, "background": [0.1, 0.1, 0.15]},
+        "camera": {"eye": [0.5, 1, 3], "target": [0, 0, 0]},
+        "ambient": [0.05, 0.05, 0.05],
+        "lights": [
+            {"type": "directional", "direction": [-1, -1, -1], "color": [0.9, 0.8, 0.7]},
+            {"type": "point", "position": [2, 1, 2], "color": [0.2, 0.4, 1.0]},
+        ],
+        "materials": {"m": {"diffuse": [0.7, 0.5, 0.3], "specular": [0.6, 0.6, 0.6], "shininess": 12}},
+        "objects": [{"mesh": "sphere.obj", "material": "m", "shading": "gouraud"}],
+    }
+    for key, value in changes.items():
+        s[key] = value
+    return s
+
+
+def write_json(path, value):
+    with open(path, "w") as f:
+        json.dump(value, f)
+
+
+def wait_for(predicate, what):
+    deadline = time.monotonic() + WAIT
+    while time.monotonic() < deadline:
+        result = predicate()
+        if result:
+            return result
+        time.sleep(0.05)
+    raise AssertionError("timed out after %g s waiting for %s" % (WAIT, what() if callable(what) else what))
+
+
+def read_ppm(data):
+    """(width, height, pixel bytes) of a binary 8-bit P6 file."""
+    fields, pos = [], 0
+    while len(fields) < 4:
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        if data[pos:pos + 1] == b"#":
+            pos = data.index(b"\n", pos)
+            continue
+        end = pos
+        while not data[end:end + 1].isspace():
+            end += 1
+        fields.append(data[pos:end])
+        pos = end
+    assert fields[0] == b"P6" and fields[3] == b"255", fields
+    return int(fields[1]), int(fields[2]), data[pos + 1:]
+
+
+def render_ppm(tmp_path, value, name="expected"):
+    """Pixels `valgus render` writes for the scene `value`."""
+    path = tmp_path / (name + ".json")
+    write_json(path, value)
+    out = tmp_path / (name + ".ppm")
+    subprocess.run([VALGUS, "render", str(path), "-o", str(out)], check=True, timeout=WAIT)
+    return read_ppm(out.read_bytes())
+
+
+@pytest.fixture(scope="module")
+def display():
+    if MISSING:
+        pytest.skip("no Xvfb: %s not installed (Debian xvfb, xdotool, imagemagick); viewer tests skipped"
+                    % ", ".join(MISSING))
+    read_end, write_end = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1024x768x24",
+                               "-nolisten", "tcp"], pass_fds=[write_end],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_end)
+    number = b""
+    deadline = time.monotonic() + WAIT
+    while not number.endswith(b"\n") and time.monotonic() < deadline:
+        chunk = os.read(read_end, 16)
+        if not chunk:
+            break
+        number += chunk
+    os.close(read_end)
+    assert number.strip(), "Xvfb did not report a display"
+    yield ":" + number.decode().strip()
+    server.send_signal(signal.SIGTERM)
+    server.wait(timeout=WAIT)
+
+
+class Viewer:
+    """One `valgus view` process and its window."""
+
+    def __init__(self, display, tmp_path, scene_file):
+        self.env = dict(os.environ, DISPLAY=display)
+        self.env.pop("WAYLAND_DISPLAY", None)
+        self.shot = tmp_path / "shot.png"
+        self.out = open(tmp_path / "view.out", "w+")
+        self.err = open(tmp_path / "view.err", "w+")
+        self.process = subprocess.Popen([VALGUS, "view", str(scene_file), "--threads", "1",
+                                         "--screenshot", str(self.shot)], env=self.env,
+                                        stdout=self.out, stderr=self.err)
+        self.window = wait_for(self._find_window, "the viewer's window")
+        wait_for(lambda: "triangles" in self.title() or "ERROR" in self.title(),
+                 lambda: "the first frame (title %r, stderr %r)" % (self.title(), self.stderr()))
+
+    def _find_window(self):
+        assert self.process.poll() is None, "the viewer exited: " + self.stderr()
+        r = subprocess.run(["xdotool", "search", "--pid", str(self.process.pid), "--name", "^valgus view"],
+                           env=self.env, capture_output=True, text=True, timeout=WAIT)
+        ids = r.stdout.split()
+        return ids[0] if ids else None
+
+    def stderr(self):
+        self.err.seek(0)
+        return self.err.read()
+
+    def title(self):
+        r = subprocess.run(["xdotool", "getwindowname", self.window], env=self.env, capture_output=True,
+                           text=True, timeout=WAIT)
+        return r.stdout.strip()
+
+    def key(self, name):
+        subprocess.run(["xdotool", "key", "--window", self.window, name], env=self.env, check=True,
+                       timeout=WAIT)
+
+    def pixels(self):
+        r = subprocess.run(["import", "-window", self.window, "-depth", "8", "ppm:-"], env=self.env,
+                           capture_output=True, check=True, timeout=WAIT)
+        return read_ppm(r.stdout)
+
+    def wait_pixels(self, expected, what):
+        return wait_for(lambda: self.pixels() == expected, what)
+
+    def screenshot(self):
+        """Presses P; returns the JSON line the viewer prints for it."""
+        self.out.seek(0, os.SEEK_END)
+        lines_before = self.out.tell()
+        if self.shot.exists():
+            self.shot.unlink()
+        self.key("p")
+        wait_for(self.shot.exists, "the screenshot file")
+
+        def line():
+            self.out.seek(lines_before)
+            text = self.out.read()
+            return text if text.endswith("\n") else None
+
+        return json.loads(wait_for(line, "the screenshot line"))
+
+    def close(self):
+        if self.process.poll() is None:
+            # Key down alone: the window is gone before a key up could reach it.
+            subprocess.run(["xdotool", "keydown", "--window", self.window, "q"], env=self.env,
+                           capture_output=True, timeout=WAIT)
+            try:
+                self.process.wait(timeout=WAIT)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+                raise AssertionError("the viewer did not quit on q")
+        self.out.close()
+        self.err.close()
+
+
+@pytest.fixture
+def viewer(display, tmp_path):
+    shutil.copy(SPHERE, tmp_path / "sphere.obj")
+    write_json(tmp_path / "scene.json", scene())
+    v = Viewer(display, tmp_path, tmp_path / "scene.json")
+    yield v
+    v.close()
+    assert v.process.returncode == 0, v.stderr()
+
+
+def test_window_shows_exactly_what_render_writes(viewer, tmp_path):
+    expected = render_ppm(tmp_path, scene())
+    assert expected[:2] == (240, 180)
+    assert viewer.pixels() == expected  # one window pixel per image pixel
+    title = viewer.title()
+    assert "shading file" in title and "lights 1 2" in title and "triangles" in title, title
+    # The screenshot is the file `valgus render` writes, byte for byte.
+    line = viewer.screenshot()
+    assert line["width"] == 240 and line["height"] == 180
+    write_json(tmp_path / "same.json", scene())
+    subprocess.run([VALGUS, "render", str(tmp_path / "same.json"), "-o", str(tmp_path / "same.png")],
+                   check=True, timeout=WAIT)
+    assert viewer.shot.read_bytes() == (tmp_path / "same.png").read_bytes()
+
+
+def test_orbit_then_screenshot_matches_render_of_that_camera(viewer, tmp_path):
+    before = viewer.pixels()
+    viewer.key("Right")
+    viewer.key("Up")
+    viewer.key("minus")
+    wait_for(lambda: viewer.pixels() != before, "the orbited view")
+    line = viewer.screenshot()
+    camera = line["camera"]
+    assert camera["eye"] != [0.5, 1, 3]
+    moved = scene(camera=camera)
+    write_json(tmp_path / "moved.json", moved)
+    subprocess.run([VALGUS, "render", str(tmp_path / "moved.json"), "-o", str(tmp_path / "moved.png")],
+                   check=True, timeout=WAIT)
+    assert viewer.shot.read_bytes() == (tmp_path / "moved.png").read_bytes()
+    assert viewer.pixels() == render_ppm(tmp_path, moved)
+    # R brings back the file's camera.
+    viewer.key("r")
+    viewer.wait_pixels(before, "the reset camera")
+
+
+def test_keys_change_shading_model_and_lights_as_the_file_would(viewer, tmp_path):
+    gouraud = viewer.pixels()
+    objects = lambda mode: [{"mesh": "sphere.obj", "material": "m", "shading": mode}]
+    flat = render_ppm(tmp_path, scene(objects=objects("flat")), "flat")
+    assert flat != gouraud
+    viewer.key("s")
+    viewer.wait_pixels(flat, "flat shading after S")
+    assert "shading flat" in viewer.title()
+    viewer.key("s")
+    viewer.key("s")
+    phong = render_ppm(tmp_path, scene(objects=objects("phong")), "phong")
+    viewer.wait_pixels(phong, "Phong shading after S S S")
+    # M: every material Blinn-Phong (second press; the first forces Phong).
+    blinn = scene(objects=objects("phong"))
+    blinn["materials"]["m"]["model"] = "blinn-phong"
+    viewer.key("m")
+    viewer.key("m")
+    viewer.wait_pixels(render_ppm(tmp_path, blinn, "blinn"), "Blinn-Phong after M M")
+    # 2: the point light off; the scene without it.
+    blinn["lights"] = blinn["lights"][:1]
+    viewer.key("2")
+    viewer.wait_pixels(render_ppm(tmp_path, blinn, "one-light"), "light 2 off")
+    assert "lights 1 -2" in viewer.title()
+    viewer.key("s")  # back to the file's modes
+    viewer.key("m")
+    viewer.key("2")
+    viewer.wait_pixels(gouraud, "the file's settings again")
+
+
+def test_edits_of_the_scene_and_its_mesh_show_up_keeping_the_camera(viewer, tmp_path):
+    viewer.key("Left")
+    camera = viewer.screenshot()["camera"]
+    edited = scene(camera=dict(scene()["camera"]))
+    edited["materials"]["m"]["diffuse"] = [0.2, 0.7, 0.2]
+    write_json(tmp_path / "scene.json", edited)
+    shown = dict(edited, camera=camera)
+    viewer.wait_pixels(render_ppm(tmp_path, shown, "edited"), "the edited material")
+    # The mesh file changes: a square instead of the sphere.
+    (tmp_path / "sphere.obj").write_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3\nf 1 3 4\n")
+    viewer.wait_pixels(render_ppm(tmp_path, shown, "square"), "the edited mesh")
+    assert "2 triangles" in viewer.title()
+
+
+def test_a_broken_scene_shows_its_error_and_keeps_the_last_good_frame(viewer, tmp_path):
+    good = viewer.pixels()
+    (tmp_path / "scene.json").write_text('{"image": {"width": 240,\n')
+    wait_for(lambda: "ERROR" in viewer.title(), "the error in the title")
+    title = viewer.title()
+    assert "scene.json:2:1: malformed JSON" in title, title
+    width, height, broken = viewer.pixels()
+    row = width * 3
+    # A band of text at the top; below it the last good frame, unchanged.
+    assert broken[:row] != good[2][:row]
+    assert broken[-row * 20:] == good[2][-row * 20:]
+    assert viewer.process.poll() is None
+    # A key error (not only JSON syntax) too, then the fix.
+    bad = scene()
+    bad["lights"][0]["cutoff"] = 10
+    write_json(tmp_path / "scene.json", bad)
+    wait_for(lambda: "lights[0].cutoff" in viewer.title(), "the key error")
+    write_json(tmp_path / "scene.json", scene())
+    viewer.wait_pixels(good, "the repaired scene")
+    assert "ERROR" not in viewer.title()
+
+
+def test_no_display_is_one_line_and_exit_1(tmp_path):
+    write_json(tmp_path / "scene.json", scene())
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "SDL_VIDEODRIVER")}
+    r = subprocess.run([VALGUS, "view", str(tmp_path / "scene.json")], env=env, capture_output=True, text=True,
+                       timeout=WAIT)
+    assert r.returncode == 1
+    assert r.stdout == ""
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith("valgus: view: cannot open a window: no display"), r.stderr
