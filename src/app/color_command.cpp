@@ -5,6 +5,7 @@
 #include "app/color_subcommands.h"
 #include "app/commands.h"
 
+#include <valgus/color/color_text.h>
 #include <valgus/color/illuminant.h>
 #include <valgus/color/number.h>
 #include <valgus/color/spaces.h>
@@ -14,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -69,40 +72,119 @@ std::vector<std::string> split_fields(const std::string& line) {
 // ---- convert --------------------------------------------------------------
 
 struct ConvertArgs {
-  std::string from, to, gamut = "none";
-  std::vector<double> values;  // CLI11 checks there are 3 numbers
-  bool json = false;
+  std::string from;             // empty: the input must be colour text (sRGB)
+  std::vector<std::string> to;  // one or more spaces, or "hex"
+  std::string gamut = "none";
+  std::string white = "D65";
+  std::vector<std::string> values;
+  bool json = false, eight_bit = false, strict = false;
 };
 
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// "#" and 3 or 6 hex digits: on stdin, a colour; any other '#' line is a comment.
+bool is_hex_code(const std::string& text) {
+  if (text.size() != 4 && text.size() != 7) return false;
+  return std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
+bool is_8bit_code(double v) { return v >= 0 && v <= 255 && v == std::floor(v); }
+
+struct Input {
+  glm::dvec3 value;
+  std::string space;
+};
+
+// One colour as typed: colour text (#rrggbb, a CSS name, rgb(...)) is sRGB;
+// anything else is three numbers in --from (0-255 codes with --8bit). A value
+// outside the space's range warns, or with --strict is an error.
+Input read_input(const std::string& text, const std::string& where, const ConvertArgs& args) {
+  const std::string t = trim(text);
+  if (const auto srgb = parse_srgb_text(t)) {
+    if (!args.from.empty() && lower(args.from) != "srgb")
+      throw Error(where + ": '" + t + "' is an sRGB colour; leave out --from or give --from srgb");
+    return {*srgb, "srgb"};
+  }
+  if (args.from.empty())
+    throw Error(where + ": '" + t + "' is not a colour (#rrggbb, #rgb, a CSS name or rgb(R, G, B)); "
+                "give --from SPACE to convert numbers");
+  glm::dvec3 v = parse_triple(split_fields(t), where);
+  if (args.eight_bit) {
+    for (int i = 0; i < 3; ++i)
+      if (!is_8bit_code(v[i])) throw Error(where + ": --8bit takes integers 0-255, not " + number(v[i]));
+    v /= 255.0;
+  }
+  const std::string problem = out_of_range(args.from, v);
+  if (!problem.empty()) {
+    std::string message = where + ": " + triple_text(v) + " is outside " + lower(args.from) + "'s range (" +
+                          problem + ")";
+    if (is_rgb_space(args.from) && is_8bit_code(v.x) && is_8bit_code(v.y) && is_8bit_code(v.z))
+      message += "; for 0-255 codes give --8bit";
+    if (args.strict) throw Error(message);
+    std::fprintf(stderr, "valgus: warning: %s\n", message.c_str());
+  }
+  return {v, args.from};
+}
+
 void run_convert(const ConvertArgs& args) {
-  require_color_space(args.from);
-  require_color_space(args.to);
-  const GamutMapping mapping = gamut_mapping_by_name(args.gamut);
+  if (!args.from.empty()) require_color_space(args.from);
+  for (const std::string& t : args.to)
+    if (lower(t) != "hex") require_color_space(t);
+  if (args.eight_bit && (args.from.empty() || !is_rgb_space(args.from)))
+    throw CLI::ValidationError("--8bit", "0-255 codes need an RGB --from space (srgb, rec2020, ...)");
+  const ConvertOptions options{gamut_mapping_by_name(args.gamut), white_by_name(args.white)};
 
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  auto emit = [&](const glm::dvec3& in) {
-    const glm::dvec3 out = convert_color(in, args.from, args.to, mapping);
-    if (args.json)
-      results.push_back({{"input", triple_json(in)}, {"output", triple_json(out)}});
-    else
-      std::printf("%s\n", triple_text(out).c_str());
+  auto emit = [&](const Input& in) {
+    nlohmann::ordered_json outputs = nlohmann::ordered_json::object();
+    for (const std::string& t : args.to) {
+      // hex is sRGB rounded to 8 bits, so it is always brought into gamut.
+      const bool hex = lower(t) == "hex";
+      ConvertOptions o = options;
+      if (hex && o.mapping == GamutMapping::none) o.mapping = GamutMapping::clip;
+      const glm::dvec3 out = convert_color(in.value, in.space, hex ? "srgb" : t, o);
+      const std::string label = args.to.size() > 1 ? lower(t) + " " : "";
+      if (args.json)
+        outputs[lower(t)] = hex ? nlohmann::ordered_json(srgb_hex(out)) : triple_json(out);
+      else
+        std::printf("%s%s\n", label.c_str(), hex ? srgb_hex(out).c_str() : triple_text(out).c_str());
+    }
+    if (args.json) {
+      nlohmann::ordered_json entry = {{"input", triple_json(in.value)}, {"from", in.space}};
+      if (args.to.size() == 1) entry["output"] = outputs.begin().value();
+      else entry["outputs"] = outputs;
+      results.push_back(entry);
+    }
   };
 
   if (!args.values.empty()) {
-    const glm::dvec3 v(args.values[0], args.values[1], args.values[2]);
-    if (!std::isfinite(v.x + v.y + v.z)) throw Error("A B C must be finite numbers");
-    emit(v);
+    std::string joined;  // rgb(255, 128, 64) typed unquoted arrives as 3 words
+    for (const std::string& v : args.values) joined += (joined.empty() ? "" : " ") + v;
+    emit(read_input(joined, "input", args));
   } else {
     std::string line;
     for (int line_no = 1; std::getline(std::cin, line); ++line_no) {
-      const std::vector<std::string> fields = split_fields(line);
-      if (fields.empty() || fields[0][0] == '#') continue;  // blank lines and comments
-      emit(parse_triple(fields, "stdin line " + std::to_string(line_no)));
+      const std::string content = trim(line);
+      if (content.empty() || (content[0] == '#' && !is_hex_code(content))) continue;  // comments
+      emit(read_input(content, "stdin line " + std::to_string(line_no), args));
     }
   }
   if (args.json) {
-    const nlohmann::ordered_json doc = {
-        {"from", args.from}, {"to", args.to}, {"gamut", args.gamut}, {"results", results}};
+    nlohmann::ordered_json to = args.to.size() == 1 ? nlohmann::ordered_json(args.to[0]) : nlohmann::ordered_json(args.to);
+    const nlohmann::ordered_json doc = {{"from", args.from.empty() ? "srgb" : args.from},
+                                        {"to", to},
+                                        {"gamut", args.gamut},
+                                        {"white", args.white},
+                                        {"results", results}};
     std::printf("%s\n", doc.dump(2).c_str());
   }
 }
@@ -112,15 +194,27 @@ void add_convert(CLI::App& color) {
   std::string names;
   for (const std::string& n : color_space_names()) names += (names.empty() ? "" : ", ") + n;
   CLI::App* cmd = color.add_subcommand(
-      "convert", "convert colour triples between spaces (" + names +
-                     "); xyz is D65-relative with white Y = 100");
-  cmd->add_option("--from", args->from, "space of the input")->required();
-  cmd->add_option("--to", args->to, "space of the output")->required();
-  cmd->add_option("--gamut", args->gamut,
-                  "for RGB outputs (and cmy, yiq, hsv, hls): none (default), clip or desaturate");
-  cmd->add_flag("--json", args->json, "print JSON instead of one line per triple");
-  cmd->add_option("values", args->values, "A B C (omit to read triples from stdin, one per line)")
-      ->expected(3);
+      "convert", "convert colours between spaces (" + names +
+                     "; names ignore case); xyz is D65-relative with white Y = 100");
+  cmd->add_option("--from", args->from,
+                  "space of numeric input (required for numbers; colour text such as #ff8040, "
+                  "rebeccapurple or rgb(255, 128, 64) is sRGB)");
+  cmd->add_option("--to", args->to, "space(s) of the output, comma-separated or repeated; 'hex' gives #rrggbb")
+      ->required()
+      ->allow_extra_args(false)
+      ->delimiter(',');
+  cmd->add_option("--gamut", args->gamut, "for RGB outputs (and cmy, yiq, hsv, hls): none, clip or desaturate")
+      ->capture_default_str();
+  cmd->add_option("--white", args->white,
+                  "reference white of lab, luv, lch, lchuv: an illuminant (" + std::string(kIlluminantForms) +
+                      "), Bradford-adapted from D65")
+      ->capture_default_str();
+  cmd->add_flag("--8bit", args->eight_bit, "the numbers are 0-255 codes of an RGB --from space (default: 0..1)");
+  cmd->add_flag("--strict", args->strict, "an input outside its space's range is an error, not a warning");
+  cmd->add_flag("--json", args->json, "print JSON instead of one line per colour");
+  cmd->add_option("values", args->values,
+                  "A B C, or one colour text (omit to read one colour per stdin line; '#' lines that are "
+                  "not hex colours are comments)");
   cmd->callback([args] { run_convert(*args); });
 }
 

@@ -1,6 +1,7 @@
 // Spectrum -> XYZ -> CIELAB and sRGB, for reflectances and for emitters.
 #include <valgus/color/spectrum_color.h>
 #include <valgus/color/cielab.h>
+#include <valgus/color/color_text.h>
 #include <valgus/color/illuminant.h>
 #include <valgus/color/spaces.h>
 #include <valgus/error.h>
@@ -27,11 +28,7 @@ void finish(SpectrumColor& c, const glm::dvec3& relative, GamutMapping mapping) 
 
 }  // namespace
 
-glm::ivec3 SpectrumColor::srgb_8bit() const {
-  glm::ivec3 code;
-  for (int i = 0; i < 3; ++i) code[i] = static_cast<int>(std::lround(std::clamp(srgb[i], 0.0, 1.0) * 255));
-  return code;
-}
+glm::ivec3 SpectrumColor::srgb_8bit() const { return to_8bit(srgb); }
 
 SpectrumColor reflectance_color(const Spectrum& reflectance, const Spectrum& illuminant,
                                 const Observer& observer, GamutMapping mapping) {

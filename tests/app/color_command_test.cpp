@@ -74,16 +74,76 @@ TEST(ColorCommand, UnknownSpaceListsTheValidOnes) {
   EXPECT_NE(r.output.find("hls)"), std::string::npos) << r.output;
 }
 
+// A colour that cannot be read is bad input (1) wherever it comes from; a
+// missing --to or an --8bit that cannot apply is command-line misuse (2).
 TEST(ColorCommand, ConvertBadInput) {
-  EXPECT_EQ(run_valgus("color convert --from srgb --to xyz 1 1").status, 2);
-  EXPECT_EQ(run_valgus("color convert --from srgb --to xyz 1 x 1").status, 2);
-  EXPECT_EQ(run_valgus("color convert --to xyz 1 1 1").status, 2);
+  const auto two = run_valgus("color convert --from srgb --to xyz 1 1");
+  EXPECT_EQ(two.status, 1);
+  EXPECT_NE(two.output.find("valgus: input: expected 3 numbers, found 2"), std::string::npos) << two.output;
+  EXPECT_EQ(run_valgus("color convert --from srgb --to xyz 1 x 1").status, 1);
+  const auto no_from = run_valgus("color convert --to xyz 1 1 1");
+  EXPECT_EQ(no_from.status, 1);
+  EXPECT_NE(no_from.output.find("give --from SPACE"), std::string::npos) << no_from.output;
+  EXPECT_EQ(run_valgus("color convert --from srgb 1 1 1").status, 2);
+  EXPECT_EQ(run_valgus("color convert --from lab --to srgb --8bit 50 0 0").status, 2);
   const std::string in = write_file("color-bad-stdin", "in.txt", "1 0 0\n0.5 0.5\n");
   const auto r = run_valgus("color convert --from srgb --to xyz < " + in);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("valgus: stdin line 2: expected 3 numbers, found 2"), std::string::npos) << r.output;
   const std::string nan = write_file("color-nan-stdin", "in.txt", "1 nan 0\n");
   EXPECT_EQ(run_valgus("color convert --from srgb --to xyz < " + nan).status, 1);
+}
+
+// The example: 255 128 64 read as 0..1 sRGB is far outside the
+// space, so it warns and suggests --8bit; with --8bit, #ff8040, rgb(...) it
+// is one colour. Its CIELAB (D65) by hand: linear (1, 0.21586, 0.05127),
+// XYZ = M·rgb = (49.42, 37.01, 9.07), L* = 116·(0.3701)^(1/3) − 16 = 67.33.
+TEST(ColorCommand, ConvertReadsWhatPeopleType) {
+  const auto raw = run_valgus("color convert --from srgb --to lab 255 128 64");
+  EXPECT_EQ(raw.status, 0);
+  EXPECT_NE(raw.output.find("valgus: warning: input: 255 128 64 is outside srgb's range (R = 255 is above 1); "
+                            "for 0-255 codes give --8bit"),
+            std::string::npos)
+      << raw.output;
+  EXPECT_EQ(run_valgus("color convert --from srgb --to lab --strict 255 128 64").status, 1);
+  for (const std::string input : {"--from srgb --8bit 255 128 64", "'#ff8040'", "--from srgb '#FF8040'",
+                                  "'rgb(255, 128, 64)'", "rgb\\(255, 128, 64\\)", "--from SRGB --8bit 255 128 64"}) {
+    const auto r = run_valgus("color convert --to LAB " + input);
+    ASSERT_EQ(r.status, 0) << input << r.output;
+    const std::vector<double> lab = numbers(r.output);
+    ASSERT_EQ(lab.size(), 3u) << input << r.output;
+    EXPECT_NEAR(lab[0], 67.33, 0.01) << input;
+  }
+  // CSS names are sRGB: rebeccapurple is #663399; several --to at once.
+  const auto multi = run_valgus("color convert --to hex,srgb --to hsv rebeccapurple");
+  ASSERT_EQ(multi.status, 0) << multi.output;
+  EXPECT_EQ(multi.output, "hex #663399\nsrgb 0.4 0.2 0.6\nhsv 270 0.6666666667 0.6\n");
+  const auto wrong = run_valgus("color convert --from lab --to srgb '#fff'");
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_NE(wrong.output.find("'#fff' is an sRGB colour"), std::string::npos) << wrong.output;
+  const auto not_code = run_valgus("color convert --from srgb --to lab --8bit 255 128.5 64");
+  EXPECT_EQ(not_code.status, 1);
+  // stdin: hex lines are colours, other '#' lines comments.
+  const std::string in = write_file("color-hex-stdin", "in.txt", "#ff0000\n# a comment\n#0f0\nnavy\n");
+  const auto lines = run_valgus("color convert --to hex < " + in);
+  ASSERT_EQ(lines.status, 0) << lines.output;
+  EXPECT_EQ(lines.output, "#ff0000\n#00ff00\n#000080\n");
+}
+
+// --white D50: the sRGB white is L* = 100, a* = b* = 0 after Bradford
+// adaptation, whatever the white; LCh of (50, 20, −20) is (50, √800, 315).
+TEST(ColorCommand, ConvertWithAWhiteAndPolarSpaces) {
+  const auto white = run_valgus("color convert --from srgb --to lab --white d50 1 1 1");
+  ASSERT_EQ(white.status, 0) << white.output;
+  const std::vector<double> lab = numbers(white.output);
+  ASSERT_EQ(lab.size(), 3u);
+  EXPECT_NEAR(lab[0], 100, 1e-6);
+  EXPECT_NEAR(lab[1], 0, 1e-6);
+  EXPECT_NEAR(lab[2], 0, 1e-6);
+  const auto lch = run_valgus("color convert --from lab --to lch 50 20 -20");
+  ASSERT_EQ(lch.status, 0) << lch.output;
+  EXPECT_EQ(lch.output, "50 28.28427125 315\n");
+  EXPECT_EQ(run_valgus("color convert --from srgb --to lab --white F99 1 1 1").status, 1);
 }
 
 // A flat 50 % reflector: Y = 50 exactly (k normalises the white to 100),
