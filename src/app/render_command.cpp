@@ -8,6 +8,8 @@
 #include "app/frame_range.h"
 #include "app/progress_bar.h"
 #include "trace/embree_visibility.h"
+#include "app/render_timeout.h"
+#include "io/input_file.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -46,7 +48,25 @@ struct RenderArgs {
   int spp = 1;
   int max_depth = 8;
   bool quiet = false;
+  double timeout_s = 0;
+  std::uint64_t max_memory = 0;
+  bool allow_outside_paths = false;
 };
+
+// Bytes per pixel the output holds at once: linear float RGB and the
+// writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
+constexpr double kExrBytesPerPixel = 24, kSrgbBytesPerPixel = 8;
+
+void check_image_memory(const std::string& output, const Scene& scene, bool linear, const LoadOptions& options) {
+  const double bytes = static_cast<double>(scene.width) * scene.height *
+                       (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel);
+  if (bytes > static_cast<double>(options.memory_limit())) {
+    throw Error(output + ": a " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
+                (linear ? " float" : " 8-bit") + " image needs about " +
+                format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
+                format_bytes(options.memory_limit()) + " (--max-memory)");
+  }
+}
 
 double peak_rss_mb() {
   rusage usage{};
@@ -68,18 +88,26 @@ std::unique_ptr<trace::EmbreeVisibility> raster_shadows(const RenderArgs& args, 
   return shadows;
 }
 
-template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
-                                  RenderStats& stats) {
-  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
-  Renderer renderer({args.threads, shadows.get()});
+// Each of `repeat` calls of frame() timed, in ms.
+template <typename Frame>
+std::vector<double> timed_frames(int repeat, Frame&& frame) {
   std::vector<double> ms;
-  for (int i = 0; i < args.repeat; ++i) {
+  for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    renderer.render(scene, image, &stats);
+    frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  return ms;
+}
+
+template <typename Target>
+std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
+                                  RenderStats& stats, RenderTimeout& timeout) {
+  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+  Renderer renderer({args.threads, shadows.get()});
+  const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
+  timeout.start_writing();
   if constexpr (std::is_same_v<Target, Image>)
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   else
@@ -88,17 +116,15 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
 }
 
 std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
-                                 TraceStats& stats) {
-  ProgressBar bar(!args.quiet);
-  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+                                 TraceStats& stats, RenderTimeout& timeout) {
   Image image;
   std::vector<double> ms;
-  for (int i = 0; i < args.repeat; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    tracer.render(scene, image, &stats);
-    const auto end = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  {
+    ProgressBar bar(!args.quiet);  // cleared before anything else is printed
+    RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+    ms = timed_frames(args.repeat, [&] { tracer.render(scene, image, &stats); });
   }
+  timeout.start_writing();
   write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   return ms;
 }
@@ -121,22 +147,27 @@ void run(const RenderArgs& args) {
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
-  Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+  RenderTimeout timeout(args.timeout_s);
+  LoadOptions options;
+  options.allow_outside_paths = args.allow_outside_paths;
+  options.max_memory = args.max_memory;
+  Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
+  check_image_memory(output, scene, linear, options);
 
   RenderStats stats;
   TraceStats rays;
   std::vector<double> ms;
   const bool ray = args.renderer == "ray";
   if (ray) {
-    ms = trace_frames(args, scene, output, rays);
+    ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {
     Image image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   } else {
     SrgbImage image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   }
 
   if (args.stats_json) {
@@ -191,6 +222,16 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
       ->check(CLI::Range(0, kMaxTraceDepth));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-memory", args->max_memory,
+                  "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "
+                  "(default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--allow-outside-paths", args->allow_outside_paths,
+                "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
   cmd->callback([args] { run(*args); });
 }
 
