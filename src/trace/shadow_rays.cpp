@@ -4,6 +4,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -60,6 +61,45 @@ float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const 
   }
   rays += strata_.count();
   return float(seen) / float(strata_.count());
+}
+
+void ShadowRays::batch(const shading::ShadowBatch& b, std::uint32_t sample, std::vector<RTCRay>& stream,
+                       std::uint64_t& rays) const {
+  for (std::size_t k = 0; k < lights_.size(); ++k) {
+    float* visible = b.visible + k * b.stride;
+    if (!casts(k)) {
+      std::fill_n(visible, b.count, 1.0f);
+      continue;
+    }
+    const bool is_soft = soft(k);
+    stream.clear();
+    for (std::size_t i = 0; i < b.count; ++i) {
+      const glm::vec3 p(b.px[i], b.py[i], b.pz[i]), n(b.nx[i], b.ny[i], b.nz[i]), g(b.gx[i], b.gy[i], b.gz[i]);
+      const shading::Incidence in = shading::incidence(lights_[k], p);
+      // No ray where the light cannot light the point anyway: the shading
+      // sum gives it nothing there whatever the visibility.
+      if (in.scale <= 0.0f || glm::dot(n, in.l) <= 0.0f) {
+        visible[i] = 0.0f;
+        continue;
+      }
+      if (is_soft) {
+        visible[i] = visibility(k, in, p, g, {b.key[i], sample, 0, 0}, rays);
+        continue;
+      }
+      const ShadowSegment s = centre(k, in, p, g);
+      RTCRay ray;
+      EmbreeScene::set_ray(ray, s.org, s.dir, 0.0f, s.tfar);
+      ray.id = static_cast<unsigned>(i);
+      stream.push_back(ray);
+    }
+    if (stream.empty()) continue;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcOccluded1M(scene_.handle(), &context, stream.data(), static_cast<unsigned>(stream.size()), sizeof(RTCRay));
+    for (const RTCRay& ray : stream) visible[ray.id] = ray.tfar < 0 ? 0.0f : 1.0f;
+    rays += stream.size();
+  }
 }
 
 }  // namespace valgus::trace

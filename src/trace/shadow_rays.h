@@ -8,6 +8,7 @@
 // (the disc of radius tan(angle / 2) across l); the visible fraction scales
 // the light, whose direction l and f_att stay those of its centre.
 #include "shading/light.h"
+#include "shading/visibility.h"
 #include "trace/embree_scene.h"
 #include "trace/sampling.h"
 
@@ -42,6 +43,14 @@ class ShadowRays {
   // The fraction of light i seen from p (geometric normal ng) along in.l.
   float visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
                    SampleKey key, std::uint64_t& rays) const;
+
+  // The visibility of every light at every point of a batch (the
+  // rasterizer's query, shading/visibility.h, and the ray tracer's camera
+  // hits): hard shadows as one coherent Embree stream per light, in
+  // `stream`'s storage; soft ones point by point. `sample`: the pixel
+  // sample the batch belongs to (seeds soft shadows with the key).
+  void batch(const shading::ShadowBatch& b, std::uint32_t sample, std::vector<RTCRay>& stream,
+             std::uint64_t& rays) const;
 
   bool casts(std::size_t i) const { return shadow_[i].casts; }
   // Whether light i is sampled over its area (else one ray, `centre`).

@@ -23,17 +23,16 @@ glm::vec3 Whitted::radiance(const glm::vec3& org, const glm::vec3& dir, float tn
                             float weight, SampleKey key, RayCounts& counts) const {
   RayHit hit;
   if (!scene_.intersect(org, dir, tnear, tfar, hit)) return background_;
-  return shade(hit, dir, depth, weight, key, counts);
+  return shade(surface_point(scene_, hit, dir), dir, depth, weight, key, counts);
 }
 
-glm::vec3 Whitted::shade(const RayHit& hit, const glm::vec3& dir, int depth, float weight, SampleKey key,
-                         RayCounts& counts) const {
-  const SurfacePoint s = surface_point(scene_, hit, dir);
+glm::vec3 Whitted::shade(const SurfacePoint& s, const glm::vec3& dir, int depth, float weight, SampleKey key,
+                         RayCounts& counts, const float* visible, std::size_t stride) const {
   const TraceMaterial& m = materials_[s.material];
   const glm::vec3 d = glm::normalize(dir);
   key.depth = static_cast<std::uint32_t>(depth);
   const auto visibility = [&](std::size_t i, const shading::Incidence& in) {
-    return shadows_.visibility(i, in, s.p, s.ng, key, counts.shadow);
+    return visible ? visible[i * stride] : shadows_.visibility(i, in, s.p, s.ng, key, counts.shadow);
   };
   glm::vec3 I = shading::illuminate(m.model, m.terms, lights_, s.p, s.n, -d, visibility);
   if (depth >= max_depth_) return I;

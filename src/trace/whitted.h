@@ -15,6 +15,7 @@
 #include "trace/embree_scene.h"
 #include "trace/sampling.h"
 #include "trace/shadow_rays.h"
+#include "trace/surface_point.h"
 
 #include <valgus/scene.h>
 
@@ -50,9 +51,11 @@ class Whitted {
   // dir need not be unit; t in (tnear, tfar); weight: the path's weight so far (1 for a camera ray).
   glm::vec3 radiance(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, int depth, float weight,
                      SampleKey key, RayCounts& counts) const;
-  // The same from a hit already found (the ray's direction `dir`).
-  glm::vec3 shade(const RayHit& hit, const glm::vec3& dir, int depth, float weight, SampleKey key,
-                  RayCounts& counts) const;
+  // The same at a surface point already found (the ray's direction
+  // `dir`); with `visible` (visible[k * stride], light k), the lights'
+  // visibility is already known (a batch of camera hits), else traced.
+  glm::vec3 shade(const SurfacePoint& s, const glm::vec3& dir, int depth, float weight, SampleKey key,
+                  RayCounts& counts, const float* visible = nullptr, std::size_t stride = 0) const;
   const glm::vec3& background() const { return background_; }
 
  private:
