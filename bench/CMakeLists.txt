@@ -20,3 +20,9 @@ endforeach()
 add_executable(pov_scene pov_scene.cpp)
 target_link_libraries(pov_scene PRIVATE valgus)
 target_compile_options(pov_scene PRIVATE -Wall -Wextra)
+
+# Embree's own ray throughput on the benchmark scenes, without shading.
+add_executable(embree_rays embree_rays.cpp)
+target_include_directories(embree_rays PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(embree_rays PRIVATE valgus embree TBB::tbb)
+target_compile_options(embree_rays PRIVATE -Wall -Wextra)

@@ -21,12 +21,13 @@ BUILD=$(cd "$1" && pwd)
 VALGUS=$BUILD/valgus
 POV_SCENE=$BUILD/bench/pov_scene
 COMPARE=$BUILD/bench/compare_png
+EMBREE_RAYS=$BUILD/bench/embree_rays
 ROUNDS=${RAY_ROUNDS:-3}
 REPEAT=${RAY_REPEAT:-3}
 THREADS=${RAY_THREADS:-2}
 OUT=$BUILD/ray-bench-out
 mkdir -p "$OUT"
-for tool in "$VALGUS" "$POV_SCENE" "$COMPARE"; do
+for tool in "$VALGUS" "$POV_SCENE" "$COMPARE" "$EMBREE_RAYS"; do
   [[ -x $tool ]] || { echo "ray_run.sh: $tool is missing: configure with -DVALGUS_BENCH=ON and build" >&2; exit 1; }
 done
 command -v povray > /dev/null || { echo "ray_run.sh: povray is not installed (Debian package povray)" >&2; exit 1; }
@@ -100,6 +101,14 @@ row raster-bunny-shadows ray-bunny-shadows "--shadows" 0
 row ray-bunny-shadows ray-bunny-shadows "--renderer ray" 1
 row ray-mirror-glass ray-mirror-glass "--renderer ray" 1
 
+# Embree alone on the same scenes (bench/embree_rays: no shading), the yardstick for the rays/s above.
+embree_rows=""
+for scene in ray-bunny-shadows ray-mirror-glass; do
+  line=$("$EMBREE_RAYS" "$ROOT/bench/scenes/$scene.json" --threads "$THREADS")
+  embree_rows+="| $scene | $(fmt "$(json_field "$line" camera_mrays_s)" 2) | $(fmt "$(json_field "$line" shadow_mrays_s)" 2) | $(fmt "$(json_field "$line" single_mrays_s)" 2) |
+"
+done
+
 cat > "$ROOT/bench/ray-results.md.tmp" <<EOF
 # Ray-tracing benchmark: valgus against POV-Ray 3.7
 
@@ -122,6 +131,14 @@ $rows
 | run | valgus ms | POV-Ray ms | ratio | valgus rays | valgus Mrays/s | POV-Ray rays | POV-Ray Mrays/s | PSNR dB |
 |---|---|---|---|---|---|---|---|---|
 $rows
+Embree 3 alone on this CPU, the same Embree scenes, no shading (\`bench/embree_rays\`), Mrays/s:
+camera rays through pixel centres as coherent streams per 16 x 16 tile (as the ray tracer sends them),
+occlusion rays from those hits to the first light as streams, and the camera rays one at a time
+(as secondary rays go).
+
+| scene | camera, streams | shadow, streams | camera, one by one |
+|---|---|---|---|
+$embree_rows
 EOF
 mv "$ROOT/bench/ray-results.md.tmp" "$ROOT/bench/ray-results.md"
 cat "$ROOT/bench/ray-results.md"
