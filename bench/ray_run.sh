@@ -128,9 +128,7 @@ $(awk -v l="${load_before%% *}" 'BEGIN { if (l > 0.5) print "- **The machine was
 | run | valgus ms | POV-Ray ms | ratio | valgus rays | valgus Mrays/s | POV-Ray rays | POV-Ray Mrays/s | PSNR dB |
 |---|---|---|---|---|---|---|---|---|
 $rows
-| run | valgus ms | POV-Ray ms | ratio | valgus rays | valgus Mrays/s | POV-Ray rays | POV-Ray Mrays/s | PSNR dB |
-|---|---|---|---|---|---|---|---|---|
-$rows
+
 Embree 3 alone on this CPU, the same Embree scenes, no shading (\`bench/embree_rays\`), Mrays/s:
 camera rays through pixel centres as coherent streams per 16 x 16 tile (as the ray tracer sends them),
 occlusion rays from those hits to the first light as streams, and the camera rays one at a time
