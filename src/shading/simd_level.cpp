@@ -1,6 +1,7 @@
 #include "shading/simd_level.h"
 
 #include <algorithm>
+#include <cpuid.h>
 #include <cstdlib>
 #include <string_view>
 
@@ -9,9 +10,13 @@ namespace {
 
 // The features the kernels are compiled for, which are what Highway requires
 // of its AVX2 and AVX3 targets.
+// F16C, PCLMUL and AES are read from CPUID leaf 1 (ECX) directly: clang 14's
+// __builtin_cpu_supports does not know "f16c" (the sanitizer build uses clang).
 bool has_avx2() {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("fma") &&
-         __builtin_cpu_supports("f16c") && __builtin_cpu_supports("pclmul") && __builtin_cpu_supports("aes");
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
+  const bool leaf1 = (c & bit_F16C) && (c & bit_PCLMUL) && (c & bit_AES);
+  return leaf1 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("fma");
 }
 
 bool has_avx512() {
