@@ -5,10 +5,10 @@
 // (inclusive), one numbered file each (-o out_%04d.png).
 // --renderer ray traces the same scene (docs/design.md, "Ray tracing").
 #include "app/commands.h"
-#include "app/frame_range.h"
-#include "app/progress_bar.h"
 #include "app/render_timeout.h"
 #include "io/input_file.h"
+#include "app/frame_range.h"
+#include "app/progress_bar.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -40,6 +40,9 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  double timeout_s = 0;
+  std::uint64_t max_memory = 0;
+  bool allow_outside_paths = false;
   std::string frames;  // "A:B", empty for a still
   std::string renderer = "raster";
   bool shadows = false;
@@ -47,9 +50,6 @@ struct RenderArgs {
   int spp = 1;
   int max_depth = 8;
   bool quiet = false;
-  double timeout_s = 0;
-  std::uint64_t max_memory = 0;
-  bool allow_outside_paths = false;
 };
 
 // Bytes per pixel the output holds at once: linear float RGB and the
@@ -95,7 +95,7 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
 }
 
 std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
-                                 TraceStats& stats) {
+                                 TraceStats& stats, RenderTimeout& timeout) {
   ProgressBar bar(!args.quiet);
   RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
   Image image;
@@ -106,19 +106,24 @@ std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, con
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  timeout.start_writing();
   write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   return ms;
 }
 
 void run(const RenderArgs& args) {
   const std::string stem = std::filesystem::path(args.input).stem().string();
+  LoadOptions options;
+  options.allow_outside_paths = args.allow_outside_paths;
+  options.max_memory = args.max_memory;
   if (!args.frames.empty()) {
     const FrameRange range = parse_frame_range(args.frames);
     const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
     check_frame_pattern(pattern);
-    Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+    Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
     if (args.width) scene.width = args.width;
     if (args.height) scene.height = args.height;
+    check_image_memory(pattern, scene, image_format(pattern) == ImageFormat::exr, options);
     render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
     return;
   }
@@ -127,20 +132,17 @@ void run(const RenderArgs& args) {
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
   RenderTimeout timeout(args.timeout_s);
-  LoadOptions options;
-  options.allow_outside_paths = args.allow_outside_paths;
-  options.max_memory = args.max_memory;
   Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
-  check_image_memory(output, scene, linear, options);
+  const bool ray = args.renderer == "ray";
+  check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
   RenderStats stats;
   TraceStats rays;
   std::vector<double> ms;
-  const bool ray = args.renderer == "ray";
   if (ray) {
-    ms = trace_frames(args, scene, output, rays);
+    ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {
     Image image;
     ms = render_frames(args, scene, output, image, stats, timeout);
@@ -187,19 +189,6 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
-  cmd->add_option("--frames", args->frames,
-                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
-      ->excludes("--repeat")->excludes("--stats-json");
-  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
-      ->check(CLI::IsMember({"raster", "ray"}));
-  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
-  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
-      ->check(CLI::Range(1, kMaxSamplesPerPixel));
-  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
-      ->check(CLI::Range(1, kMaxSamplesPerPixel));
-  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
-      ->check(CLI::Range(0, kMaxTraceDepth));
-  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->add_option("--timeout", args->timeout_s,
                   "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
       ->check(CLI::PositiveNumber);
@@ -210,6 +199,19 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--allow-outside-paths", args->allow_outside_paths,
                 "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
+  cmd->add_option("--frames", args->frames,
+                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
+      ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
+      ->check(CLI::IsMember({"raster", "ray"}));
+  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
+      ->check(CLI::Range(0, kMaxTraceDepth));
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->callback([args] { run(*args); });
 }
 
