@@ -93,21 +93,31 @@ def display():
     if MISSING:
         pytest.skip("no Xvfb: %s not installed (Debian xvfb, xdotool, imagemagick); viewer tests skipped"
                     % ", ".join(MISSING))
-    read_end, write_end = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1024x768x24",
-                               "-nolisten", "tcp"], pass_fds=[write_end],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(write_end)
-    number = b""
-    deadline = time.monotonic() + WAIT
-    while not number.endswith(b"\n") and time.monotonic() < deadline:
-        chunk = os.read(read_end, 16)
-        if not chunk:
+    # An explicit display number per process (xvfb-run -a style) rather
+    # than -displayfd's own choice: concurrent test runs (several checkouts)
+    # then never race for the same display. Xvfb refuses a taken number.
+    server, number = None, None
+    for attempt in range(20):
+        candidate = 100 + (os.getpid() * 7 + attempt) % 800
+        read_end, write_end = os.pipe()
+        server = subprocess.Popen(["Xvfb", ":%d" % candidate, "-displayfd", str(write_end), "-screen", "0",
+                                   "1024x768x24", "-nolisten", "tcp"], pass_fds=[write_end],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write_end)
+        reported = b""
+        while not reported.endswith(b"\n"):
+            chunk = os.read(read_end, 16)  # EOF when Xvfb gave up
+            if not chunk:
+                break
+            reported += chunk
+        os.close(read_end)
+        if reported.strip() == str(candidate).encode():
+            number = candidate
             break
-        number += chunk
-    os.close(read_end)
-    assert number.strip(), "Xvfb did not report a display"
-    yield ":" + number.decode().strip()
+        server.kill()
+        server.wait()
+    assert number is not None, "Xvfb could not start on any of 20 display numbers"
+    yield ":%d" % number
     server.send_signal(signal.SIGTERM)
     server.wait(timeout=WAIT)
 
@@ -130,10 +140,14 @@ class Viewer:
 
     def _find_window(self):
         assert self.process.poll() is None, "the viewer exited: " + self.stderr()
-        r = subprocess.run(["xdotool", "search", "--pid", str(self.process.pid), "--name", "^valgus view"],
-                           env=self.env, capture_output=True, text=True, timeout=WAIT)
-        ids = r.stdout.split()
-        return ids[0] if ids else None
+        # --all: both conditions (SDL may own other, unnamed windows).
+        r = subprocess.run(["xdotool", "search", "--all", "--pid", str(self.process.pid), "--name",
+                            "^valgus view"], env=self.env, capture_output=True, text=True, timeout=WAIT)
+        for window in r.stdout.split():
+            self.window = window
+            if self.title().startswith("valgus view"):
+                return window
+        return None
 
     def stderr(self):
         self.err.seek(0)
