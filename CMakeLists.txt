@@ -16,14 +16,31 @@ if(VALGUS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${VALGUS_CCACHE})
 endif()
 
+# Sanitizer builds (docs/robustness.md): VALGUS_SANITIZE instruments
+# everything with AddressSanitizer + UBSan (gcc or clang); VALGUS_FUZZ (clang
+# only) also adds libFuzzer's coverage and builds the fuzz/ targets. Both live
+# in their own build folder (build-asan), never in the release build.
+option(VALGUS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(VALGUS_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(VALGUS_SANITIZE OR VALGUS_FUZZ)
+  set(VALGUS_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(VALGUS_FUZZ)
+    list(APPEND VALGUS_SANITIZERS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${VALGUS_SANITIZERS} -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(embree 3 REQUIRED)
 find_package(SDL2 REQUIRED)
 # Debian's python3 (with python3-numpy and python3-pytest), not whichever
 # python3 comes first on PATH: the module and its tests need that one.
@@ -33,11 +50,28 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 
 # The library: one folder per stage of the data flow (docs/design.md).
-# Leaves (color, geometry, shading, image) never include raster, scene or app.
+# Leaves (color, geometry, shading, image, texture) never include raster, trace, scene or app;
+# raster and trace never include each other.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
-  src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
-  src/scene/*.cpp src/raster/*.cpp)
-add_library(valgus STATIC ${VALGUS_SOURCES})
+  src/color/*.cpp
+  src/geometry/*.cpp
+  src/shading/*.cpp
+  src/image/*.cpp
+  src/texture/*.cpp
+  src/io/*.cpp
+  src/scene/*.cpp
+  src/raster/*.cpp
+  src/trace/*.cpp)
+# The tables of data/ become one generated source (cmake/embed_data.cmake), so
+# the library reads nothing from the source tree at run time.
+file(GLOB_RECURSE VALGUS_DATA_FILES CONFIGURE_DEPENDS data/*.csv)
+set(VALGUS_EMBEDDED_DATA ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp)
+add_custom_command(OUTPUT ${VALGUS_EMBEDDED_DATA}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data -DOUT=${VALGUS_EMBEDDED_DATA}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
+  DEPENDS ${VALGUS_DATA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
+  COMMENT "Compiling data/ into the library")
+add_library(valgus STATIC ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
 # blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.
 set(VALGUS_AVX2_FLAGS -mavx2 -mbmi2 -mfma -mf16c -mpclmul -maes)
@@ -57,13 +91,9 @@ set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block
 target_include_directories(valgus PUBLIC include PRIVATE src)
 target_compile_options(valgus PRIVATE -Wall -Wextra)
 target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
-# Only the one file that needs the source path sees it, so that every other
-# object file is the same in any checkout (and a compiler cache can share it).
-set_property(SOURCE src/color/data.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  VALGUS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(valgus PUBLIC glm::glm
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
-          OpenEXR::OpenEXR TBB::tbb Freetype::Freetype)
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG
+          OpenEXR::OpenEXR TBB::tbb Freetype::Freetype embree)
 
 file(GLOB VALGUS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(valgus_cli ${VALGUS_APP_SOURCES})
@@ -84,7 +114,7 @@ if(VALGUS_TESTS)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
-  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb GTest::gtest_main)
+  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG GTest::gtest_main)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
   # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
   # where Xvfb, xdotool or ImageMagick is missing.
@@ -92,6 +122,10 @@ if(VALGUS_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/view)
   set_tests_properties(view_xvfb PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "viewer tests skipped"
     ENVIRONMENT "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
+
+if(VALGUS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 option(VALGUS_BENCH "Build the benchmarks and the llvmpipe reference" OFF)
