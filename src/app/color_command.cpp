@@ -3,6 +3,7 @@
 //   spectrum FILE.csv [--emissive] [--illuminant I] [--observer 1931|1964]
 // Conventions (the XYZ they meet in, whites, gamut mapping): docs/color.md.
 #include "app/color_subcommands.h"
+#include "app/color_input.h"
 #include "app/commands.h"
 
 #include <valgus/color/color_text.h>
@@ -27,69 +28,16 @@
 namespace valgus::app {
 namespace {
 
-// 10 significant digits (the issue asks for at least 7); -0 printed as 0.
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v == 0 ? 0.0 : v);
-  return buf;
-}
-
-std::string triple_text(const glm::dvec3& v) {
-  return number(v.x) + " " + number(v.y) + " " + number(v.z);
-}
-
-nlohmann::ordered_json triple_json(const glm::dvec3& v) {
-  return nlohmann::ordered_json::array({v.x, v.y, v.z});
-}
-
-// Three finite numbers, or an Error starting with `where`.
-glm::dvec3 parse_triple(const std::vector<std::string>& fields, const std::string& where) {
-  if (fields.size() != 3)
-    throw Error(where + ": expected 3 numbers, found " + std::to_string(fields.size()));
-  glm::dvec3 v;
-  for (int i = 0; i < 3; ++i)
-    if (!parse_number(fields[i], v[i]) || !std::isfinite(v[i]))
-      throw Error(where + ": '" + fields[i] + "' is not a finite number");
-  return v;
-}
-
-// Fields of a stdin line: separated by spaces, tabs or commas.
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string current;
-  for (char c : line) {
-    if (c == ' ' || c == '\t' || c == ',' || c == '\r') {
-      if (!current.empty()) fields.push_back(current);
-      current.clear();
-    } else {
-      current += c;
-    }
-  }
-  if (!current.empty()) fields.push_back(current);
-  return fields;
-}
-
 // ---- convert --------------------------------------------------------------
 
 struct ConvertArgs {
-  std::string from;             // empty: the input must be colour text (sRGB)
+  ColorInputOptions input;      // input.from empty: the input must be colour text (sRGB)
   std::vector<std::string> to;  // one or more spaces, or "hex"
   std::string gamut = "none";
   std::string white = "D65";
   std::vector<std::string> values;
-  bool json = false, eight_bit = false, strict = false;
+  bool json = false;
 };
-
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
 
 // "#" and 3 or 6 hex digits: on stdin, a colour; any other '#' line is a comment.
 bool is_hex_code(const std::string& text) {
@@ -97,54 +45,17 @@ bool is_hex_code(const std::string& text) {
   return std::all_of(text.begin() + 1, text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
 }
 
-bool is_8bit_code(double v) { return v >= 0 && v <= 255 && v == std::floor(v); }
-
-struct Input {
-  glm::dvec3 value;
-  std::string space;
-};
-
-// One colour as typed: colour text (#rrggbb, a CSS name, rgb(...)) is sRGB;
-// anything else is three numbers in --from (0-255 codes with --8bit). A value
-// outside the space's range warns, or with --strict is an error.
-Input read_input(const std::string& text, const std::string& where, const ConvertArgs& args) {
-  const std::string t = trim(text);
-  if (const auto srgb = parse_srgb_text(t)) {
-    if (!args.from.empty() && lower(args.from) != "srgb")
-      throw Error(where + ": '" + t + "' is an sRGB colour; leave out --from or give --from srgb");
-    return {*srgb, "srgb"};
-  }
-  if (args.from.empty())
-    throw Error(where + ": '" + t + "' is not a colour (#rrggbb, #rgb, a CSS name or rgb(R, G, B)); "
-                "give --from SPACE to convert numbers");
-  glm::dvec3 v = parse_triple(split_fields(t), where);
-  if (args.eight_bit) {
-    for (int i = 0; i < 3; ++i)
-      if (!is_8bit_code(v[i])) throw Error(where + ": --8bit takes integers 0-255, not " + number(v[i]));
-    v /= 255.0;
-  }
-  const std::string problem = out_of_range(args.from, v);
-  if (!problem.empty()) {
-    std::string message = where + ": " + triple_text(v) + " is outside " + lower(args.from) + "'s range (" +
-                          problem + ")";
-    if (is_rgb_space(args.from) && is_8bit_code(v.x) && is_8bit_code(v.y) && is_8bit_code(v.z))
-      message += "; for 0-255 codes give --8bit";
-    if (args.strict) throw Error(message);
-    std::fprintf(stderr, "valgus: warning: %s\n", message.c_str());
-  }
-  return {v, args.from};
-}
-
 void run_convert(const ConvertArgs& args) {
-  if (!args.from.empty()) require_color_space(args.from);
+  const std::string& from = args.input.from;
+  if (!from.empty()) require_color_space(from);
   for (const std::string& t : args.to)
     if (lower(t) != "hex") require_color_space(t);
-  if (args.eight_bit && (args.from.empty() || !is_rgb_space(args.from)))
+  if (args.input.eight_bit && (from.empty() || !is_rgb_space(from)))
     throw CLI::ValidationError("--8bit", "0-255 codes need an RGB --from space (srgb, rec2020, ...)");
   const ConvertOptions options{gamut_mapping_by_name(args.gamut), white_by_name(args.white)};
 
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  auto emit = [&](const Input& in) {
+  auto emit = [&](const ColorInput& in) {
     nlohmann::ordered_json outputs = nlohmann::ordered_json::object();
     for (const std::string& t : args.to) {
       // hex is sRGB rounded to 8 bits, so it is always brought into gamut.
@@ -169,18 +80,18 @@ void run_convert(const ConvertArgs& args) {
   if (!args.values.empty()) {
     std::string joined;  // rgb(255, 128, 64) typed unquoted arrives as 3 words
     for (const std::string& v : args.values) joined += (joined.empty() ? "" : " ") + v;
-    emit(read_input(joined, "input", args));
+    emit(read_input(joined, "input", args.input));
   } else {
     std::string line;
     for (int line_no = 1; std::getline(std::cin, line); ++line_no) {
       const std::string content = trim(line);
       if (content.empty() || (content[0] == '#' && !is_hex_code(content))) continue;  // comments
-      emit(read_input(content, "stdin line " + std::to_string(line_no), args));
+      emit(read_input(content, "stdin line " + std::to_string(line_no), args.input));
     }
   }
   if (args.json) {
     nlohmann::ordered_json to = args.to.size() == 1 ? nlohmann::ordered_json(args.to[0]) : nlohmann::ordered_json(args.to);
-    const nlohmann::ordered_json doc = {{"from", args.from.empty() ? "srgb" : args.from},
+    const nlohmann::ordered_json doc = {{"from", from.empty() ? "srgb" : from},
                                         {"to", to},
                                         {"gamut", args.gamut},
                                         {"white", args.white},
@@ -196,7 +107,7 @@ void add_convert(CLI::App& color) {
   CLI::App* cmd = color.add_subcommand(
       "convert", "convert colours between spaces (" + names +
                      "; names ignore case); xyz is D65-relative with white Y = 100");
-  cmd->add_option("--from", args->from,
+  cmd->add_option("--from", args->input.from,
                   "space of numeric input (required for numbers; colour text such as #ff8040, "
                   "rebeccapurple or rgb(255, 128, 64) is sRGB)");
   cmd->add_option("--to", args->to, "space(s) of the output, comma-separated or repeated; 'hex' gives #rrggbb")
@@ -209,13 +120,16 @@ void add_convert(CLI::App& color) {
                   "reference white of lab, luv, lch, lchuv: an illuminant (" + std::string(kIlluminantForms) +
                       "), Bradford-adapted from D65")
       ->capture_default_str();
-  cmd->add_flag("--8bit", args->eight_bit, "the numbers are 0-255 codes of an RGB --from space (default: 0..1)");
-  cmd->add_flag("--strict", args->strict, "an input outside its space's range is an error, not a warning");
+  cmd->add_flag("--8bit", args->input.eight_bit, "the numbers are 0-255 codes of an RGB --from space (default: 0..1)");
+  cmd->add_flag("--strict", args->input.strict, "an input outside its space's range is an error, not a warning");
   cmd->add_flag("--json", args->json, "print JSON instead of one line per colour");
   cmd->add_option("values", args->values,
                   "A B C, or one colour text (omit to read one colour per stdin line; '#' lines that are "
                   "not hex colours are comments)");
-  cmd->callback([args] { run_convert(*args); });
+  cmd->callback([args] {
+    args->input.from_given = !args->input.from.empty();
+    run_convert(*args);
+  });
 }
 
 // ---- spectrum -------------------------------------------------------------
@@ -227,13 +141,56 @@ struct SpectrumArgs {
   std::string observer = "1931";
   double k = kLuminousEfficacy;
   std::string gamut = "desaturate";
+  std::string column;  // empty: the file holds one spectrum
+  double scale = 0;    // 0: 1, or 0.01 for reflectances that look like percent
   bool json = false;
 };
+
+// The observer's range, where a spectrum must have samples to be seen.
+constexpr double kVisibleLo = 360, kVisibleHi = 830;
+
+// Reads the spectrum and checks that it means what the mode says: samples
+// within 360-830 nm (else nothing is seen: an error), percent data scaled
+// (a warning), a reflectance above 1.05 (a warning suggesting --emissive).
+Spectrum read_sample(const SpectrumArgs& args) {
+  Spectrum sample = load_spectrum_csv(args.file, args.column);
+  const auto& nm = sample.wavelengths();
+  if (nm.back() < kVisibleLo || nm.front() > kVisibleHi)
+    throw Error(args.file + ": no samples within 360-830 nm (the observer's range; it has " + number(nm.front()) +
+                "-" + number(nm.back()) + "); are the wavelengths in nm?");
+  auto peak = [&] {
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < nm.size(); ++i)
+      if (nm[i] >= kVisibleLo && nm[i] <= kVisibleHi && sample.values()[i] > sample.values()[at]) at = i;
+    return at;
+  };
+  double scale = args.scale;
+  if (scale == 0) {
+    scale = 1;
+    const double max = sample.values()[peak()];
+    // Reflectance is 0..1; 0..100 data are percent (a max of 1.5-100).
+    if (!args.emissive && max > 1.5 && max <= 100) {
+      scale = 0.01;
+      std::fprintf(stderr,
+                   "valgus: warning: %s: values up to %s look like percent; reading them x 0.01 "
+                   "(give --scale 1 to keep them)\n",
+                   args.file.c_str(), number(max).c_str());
+    }
+  }
+  if (scale != 1) sample = sample.scaled(scale);
+  const std::size_t at = peak();
+  if (!args.emissive && sample.values()[at] > 1.05)
+    std::fprintf(stderr,
+                 "valgus: warning: %s: reflectance %s at %s nm is above 1; if this is a light source, "
+                 "give --emissive\n",
+                 args.file.c_str(), number(sample.values()[at]).c_str(), number(nm[at]).c_str());
+  return sample;
+}
 
 SpectrumColor measure(const SpectrumArgs& args) {
   const Observer& observer = observer_by_name(args.observer);
   const GamutMapping mapping = gamut_mapping_by_name(args.gamut);
-  const Spectrum sample = load_spectrum_csv(args.file);
+  const Spectrum sample = read_sample(args);
   if (args.emissive) return emitter_color(sample, observer, mapping, args.k);
   return reflectance_color(sample, illuminant_by_name(args.illuminant), observer, mapping);
 }
@@ -285,7 +242,15 @@ void add_spectrum(CLI::App& color) {
   cmd->add_option("--k", args->k, "luminous efficacy for --emissive (683 lm/W; the lecture uses 680)")
       ->needs(emissive)
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--gamut", args->gamut, "how sRGB gets into gamut: desaturate (default), clip or none");
+  cmd->add_option("--gamut", args->gamut, "how sRGB gets into gamut: desaturate, clip or none")
+      ->capture_default_str();
+  cmd->add_option("--column", args->column,
+                  "which spectrum of a multi-column CSV: a header name, or the CSV column number "
+                  "(2 = first after the wavelength)");
+  cmd->add_option("--scale", args->scale,
+                  "multiply the values (0.01 for percent; default: 1, or 0.01 with a warning for a "
+                  "reflectance whose values reach 1.5-100)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", args->json, "print JSON");
   cmd->callback([args] { run_spectrum(*args); });
 }
@@ -299,6 +264,8 @@ void add_color_command(CLI::App& app) {
   add_spectrum(*color);
   add_diagram_command(*color);
   add_checker_command(*color);
+  add_cct_command(*color);
+  add_delta_e_command(*color);
 }
 
 }  // namespace valgus::app

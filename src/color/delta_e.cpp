@@ -1,6 +1,8 @@
-// CIEDE2000, step by step as numbered in Sharma, Wu & Dalal (2005), eqs. 1-22.
+// ΔE*ab, ΔE*94 and CIEDE2000; the last step by step as numbered in Sharma,
+// Wu & Dalal (2005), eqs. 1-22.
 #include <valgus/color/delta_e.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace valgus {
@@ -14,8 +16,25 @@ double pow7(double x) { const double x2 = x * x; return x2 * x2 * x2 * x; }
 
 }  // namespace
 
-double delta_e_2000(const glm::dvec3& lab1, const glm::dvec3& lab2, double k_l, double k_c,
-                    double k_h) {
+double delta_e_76(const glm::dvec3& lab1, const glm::dvec3& lab2) {
+  const glm::dvec3 d = lab1 - lab2;
+  return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+}
+
+double delta_e_94(const glm::dvec3& reference, const glm::dvec3& sample, const ParametricFactors& k,
+                  const Cie94Constants& constants) {
+  const double c1 = std::hypot(reference.y, reference.z), c2 = std::hypot(sample.y, sample.z);
+  const double dl = reference.x - sample.x, dc = c1 - c2;
+  const double da = reference.y - sample.y, db = reference.z - sample.z;
+  // ΔH² = Δa² + Δb² − ΔC², which rounding can take a hair below 0.
+  const double dh2 = std::max(0.0, da * da + db * db - dc * dc);
+  const double s_c = 1 + constants.k1 * c1, s_h = 1 + constants.k2 * c1;
+  const double tl = dl / k.k_l, tc = dc / (k.k_c * s_c);
+  return std::sqrt(tl * tl + tc * tc + dh2 / (k.k_h * k.k_h * s_h * s_h));
+}
+
+double delta_e_2000(const glm::dvec3& lab1, const glm::dvec3& lab2, const ParametricFactors& k) {
+  const double k_l = k.k_l, k_c = k.k_c, k_h = k.k_h;
   // 1. C'i and h'i (a* stretched by G so that neutrals stay neutral).
   const double c1 = std::hypot(lab1.y, lab1.z), c2 = std::hypot(lab2.y, lab2.z);
   const double c_mean7 = pow7((c1 + c2) / 2);

@@ -212,6 +212,8 @@ glm::dvec3 convert_color(const glm::dvec3& value, const std::string& from, const
                          const ConvertOptions& options) {
   const NamedSpace& source = find(from);
   const NamedSpace& target = find(to);
+  // A space to itself is the value itself, not a round trip through XYZ.
+  if (&source == &target && options.mapping == GamutMapping::none) return value;
   if (source.to_srgb && target.from_srgb) {
     glm::dvec3 rgb = source.to_srgb(value);
     if (options.mapping != GamutMapping::none)

@@ -122,12 +122,25 @@ SpectralTable load_spectral_csv(const std::string& path, const SpectralCsvOption
   return parse_spectral_csv(in, path, options);
 }
 
-Spectrum load_spectrum_csv(const std::string& path, const SpectralCsvOptions& options) {
+Spectrum load_spectrum_csv(const std::string& path, const std::string& column,
+                           const SpectralCsvOptions& options) {
   const SpectralTable table = load_spectral_csv(path, options);
-  if (table.columns.size() != 1)
-    throw Error(path + ": expected 2 columns (wavelength in nm, value), found " +
-                std::to_string(table.columns.size() + 1));
-  return table.spectrum(0, recommended_interpolation(table.wavelengths));
+  const Interpolation interpolation = recommended_interpolation(table.wavelengths);
+  std::string names;
+  for (std::size_t i = 0; i < table.columns.size(); ++i)
+    names += (i ? ", " : "") + std::to_string(i + 2) + " '" + table.columns[i] + "'";
+  if (column.empty()) {
+    if (table.columns.size() != 1)
+      throw Error(path + ": holds " + std::to_string(table.columns.size()) +
+                  " spectra; choose one with --column NAME or N (" + names + ")");
+    return table.spectrum(0, interpolation);
+  }
+  for (std::size_t i = 0; i < table.columns.size(); ++i)
+    if (table.columns[i] == column) return table.spectrum(i, interpolation);
+  double n;
+  if (parse_number(column, n) && n == std::floor(n) && n >= 2 && n < table.columns.size() + 2)
+    return table.spectrum(static_cast<std::size_t>(n) - 2, interpolation);
+  throw Error(path + ": no column '" + column + "' (columns: " + names + ")");
 }
 
 }  // namespace valgus

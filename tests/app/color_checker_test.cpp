@@ -153,5 +153,30 @@ TEST(ColorCheckerCommand, BadInputIsAClearError) {
   EXPECT_EQ(run_valgus("color checker").status, 2);  // -o is required
 }
 
+// A chart of one's own: flat reflectances 0.9 and 0.18 have L* = 116·ρ^(1/3)
+// − 16 = 95.997 and 49.496 and are neutral, whatever the illuminant (the
+// white adapts); their sRGB is grey.
+TEST(ColorCheckerCommand, UserChart) {
+  const auto dir = testing::temp_dir("checker-chart");
+  testing::write_bytes(dir / "chart.csv", "nm,white,grey\n380,0.9,0.18\n780,0.9,0.18\n");
+  const auto r = run_valgus("color checker --json --illuminant F11 --chart " + (dir / "chart.csv").string() +
+                            " -o " + (dir / "chart.png").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto doc = nlohmann::json::parse(r.output);
+  ASSERT_EQ(doc["patches"].size(), 2u);
+  EXPECT_EQ(doc["patches"][1]["name"], "grey");
+  EXPECT_NEAR(doc["patches"][0]["lab"][0].get<double>(), 95.997, 0.001);
+  EXPECT_NEAR(doc["patches"][1]["lab"][0].get<double>(), 49.496, 0.001);
+  EXPECT_NEAR(doc["patches"][1]["lab"][1].get<double>(), 0, 1e-9);
+  EXPECT_FALSE(doc.contains("delta_e_2000_mean"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "chart.png"));
+  testing::write_bytes(dir / "bad.csv", "nm,a\n380,x\n");
+  const auto bad = run_valgus("color checker --chart " + (dir / "bad.csv").string() + " -o " +
+                              (dir / "b.png").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("bad.csv:2:"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.png"));
+}
+
 }  // namespace
 }  // namespace valgus

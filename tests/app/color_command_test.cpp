@@ -199,7 +199,7 @@ TEST(ColorCommand, SpectrumBadFiles) {
       {"nm,R\n400,0.5\n390,0.5\n", "bad.csv:3: wavelength 390 nm does not follow 400 nm"},
       {"nm,R\n400,0.5\n410,-0.1\n", "bad.csv:3: negative value -0.1 in column 'R'"},
       {"nm,R\n400,0.5\n410,abc\n", "bad.csv:3: value 'abc' in column 'R' is not a number"},
-      {"nm,R,G\n400,0.5,1\n410,0.5,1\n", "bad.csv: expected 2 columns"},
+      {"nm,R,G\n400,0.5,1\n410,0.5,1\n", "bad.csv: holds 2 spectra; choose one with --column NAME or N (2 'R', 3 'G')"},
       {"nm,R\n400,1e308\n700,1e308\n", "XYZ is not finite"},
   };
   for (const Case& c : cases) {
@@ -225,6 +225,83 @@ TEST(ColorCommand, SpectrumBadOptions) {
   EXPECT_EQ(run_valgus("color spectrum " + csv + " --gamut perceptual").status, 1);
   for (const char* ok : {"D50", "A", "E", "D75", "D5500", "blackbody:3200"})
     EXPECT_EQ(run_valgus("color spectrum " + csv + " --illuminant " + ok).status, 0) << ok;
+}
+
+// The shipped multi-column ColorChecker CSV: patch 13 (blue) under D50 by
+// name or by column number gives BabelColor's published L*a*b* (28.872,
+// 14.808, -50.147, ASTM E308 weights) within 0.01.
+TEST(ColorCommand, SpectrumPicksAColumn) {
+  const std::string csv = testing::source_path(
+      "data/spectra/colorchecker/colorchecker_babelcolor_avg_reflectance_380_730_10nm.csv");
+  for (const std::string column : {"p13_blue", "14"}) {
+    const auto r = run_valgus("color spectrum --json --illuminant D50 --column " + column + " " + csv);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto doc = nlohmann::json::parse(r.output);
+    EXPECT_NEAR(doc["lab"][0].get<double>(), 28.872, 0.01);
+    EXPECT_NEAR(doc["lab"][1].get<double>(), 14.808, 0.01);
+    EXPECT_NEAR(doc["lab"][2].get<double>(), -50.147, 0.01);
+  }
+  const auto none = run_valgus("color spectrum " + csv);
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find("holds 24 spectra; choose one with --column NAME or N (2 'p01_dark_skin'"),
+            std::string::npos)
+      << none.output;
+  EXPECT_EQ(run_valgus("color spectrum --column p99 " + csv).status, 1);
+}
+
+// Percent data (a flat 50 %): read x 0.01 with a warning, so Y = 50 as for
+// 0.5; --scale 0.01 does the same silently. A flat 1.2 warns that it may be
+// an emitter; data wholly outside 360-830 nm cannot be seen: an error.
+TEST(ColorCommand, SpectrumScaleAndSanity) {
+  const std::string percent = write_file("color-percent", "p.csv", "380,50\n780,50\n");
+  const auto r = run_valgus("color spectrum --json " + percent);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("values up to 50 look like percent; reading them x 0.01"), std::string::npos) << r.output;
+  const auto doc = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_NEAR(doc["xyz"][1].get<double>(), 50, 1e-9);
+  const auto quiet = run_valgus("color spectrum --json --scale 0.01 " + percent);
+  EXPECT_EQ(quiet.output.find("warning"), std::string::npos) << quiet.output;
+  EXPECT_NEAR(nlohmann::json::parse(quiet.output)["xyz"][1].get<double>(), 50, 1e-9);
+  const std::string bright = write_file("color-bright", "b.csv", "380,1.2\n780,1.2\n");
+  const auto b = run_valgus("color spectrum " + bright);
+  EXPECT_EQ(b.status, 0);
+  EXPECT_NE(b.output.find("reflectance 1.2 at 380 nm is above 1; if this is a light source, give --emissive"),
+            std::string::npos)
+      << b.output;
+  const std::string infrared = write_file("color-ir", "ir.csv", "900,0.5\n1000,0.5\n");
+  const auto ir = run_valgus("color spectrum " + infrared);
+  EXPECT_EQ(ir.status, 1);
+  EXPECT_NE(ir.output.find("no samples within 360-830 nm"), std::string::npos) << ir.output;
+  EXPECT_EQ(run_valgus("color spectrum --scale 0 " + percent).status, 2);
+}
+
+// `color cct`: D65's chromaticity (CIE 15) is 6504 K, Duv +0.0032; white
+// (#fff, sRGB's D65 (0.3127, 0.3290)) the same; far off the locus warns.
+TEST(ColorCommand, CctAndDeltaE) {
+  for (const std::string input : {"0.31271 0.32902", "white", "'#ffffff'", "--from xyz 95.047 100 108.883"}) {
+    const auto r = run_valgus("color cct --json " + input);
+    ASSERT_EQ(r.status, 0) << input << r.output;
+    const auto doc = nlohmann::json::parse(r.output);
+    EXPECT_NEAR(doc["cct_kelvin"].get<double>(), 6504, 2) << input;
+    EXPECT_NEAR(doc["duv"].get<double>(), 0.0032, 0.0001) << input;
+  }
+  const auto green = run_valgus("color cct 0.2 0.5");
+  EXPECT_EQ(green.status, 0);
+  EXPECT_NE(green.output.find("is above 0.05"), std::string::npos) << green.output;
+  EXPECT_EQ(run_valgus("color cct 0.2").status, 1);
+  // Sharma pair 1 (ΔE2000 2.0425) with ΔE76 and ΔE94 by hand (delta_e_test.cpp).
+  const auto e = run_valgus("color delta-e --json 50,2.6772,-79.7751 '50 0 -82.7485'");
+  ASSERT_EQ(e.status, 0) << e.output;
+  const auto doc = nlohmann::json::parse(e.output);
+  EXPECT_NEAR(doc["delta_e_76"].get<double>(), 4.00106, 1e-5);
+  EXPECT_NEAR(doc["delta_e_94"].get<double>(), 1.39504, 1e-5);
+  EXPECT_NEAR(doc["delta_e_2000"].get<double>(), 2.0425, 1e-4);
+  // Colour text is sRGB; the same colour twice differs by 0.
+  const auto same = run_valgus("color delta-e --json red '#f00'");
+  ASSERT_EQ(same.status, 0) << same.output;
+  EXPECT_EQ(nlohmann::json::parse(same.output)["delta_e_2000"].get<double>(), 0);
+  EXPECT_EQ(run_valgus("color delta-e 50,0,0").status, 2);
+  EXPECT_EQ(run_valgus("color delta-e --kl 0 50,0,0 50,0,0").status, 2);
 }
 
 // The tables are compiled in: a copy of the binary in an empty folder, run

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <iterator>
 
 namespace valgus {
@@ -59,6 +61,26 @@ TEST(ColorDeltaE, SharmaWuDalalTable1) {
     EXPECT_NEAR(delta_e_2000(kSharma[i].lab2, kSharma[i].lab1), kSharma[i].delta_e, 5e-5) << "pair " << i + 1;
   }
   EXPECT_EQ(delta_e_2000({50, 10, -20}, {50, 10, -20}), 0.0);
+}
+
+// ΔE76 and ΔE94 by hand. Sharma's pair 1, (50, 2.6772, −79.7751) and
+// (50, 0, −82.7485): ΔE76 = √(2.6772² + 2.9734²) = 4.00106; C₁ = 79.8201,
+// ΔC = −2.9284, ΔH² = 16.0085 − 8.5755, S_C = 4.5919, S_H = 2.1973, so
+// ΔE94 = √(0.40670 + 1.53958) = 1.39504. (60, 20, 30) vs (50, 25, 25):
+// ΔE76 = √150; ΔE94 = √(100 + 0.0713 + 20.854) = 10.9966, textiles 6.8506.
+TEST(ColorDeltaE, Cie76And94ByHand) {
+  const glm::dvec3 a{50, 2.6772, -79.7751}, b{50, 0, -82.7485};
+  EXPECT_NEAR(delta_e_76(a, b), 4.00106, 1e-5);
+  EXPECT_NEAR(delta_e_94(a, b), 1.39504, 1e-5);
+  const glm::dvec3 c{60, 20, 30}, d{50, 25, 25};
+  EXPECT_NEAR(delta_e_76(c, d), std::sqrt(150.0), 1e-12);
+  EXPECT_NEAR(delta_e_94(c, d), 10.9966, 1e-4);
+  EXPECT_NEAR(delta_e_94(c, d, {2, 1, 1}, {0.048, 0.014}), 6.8506, 1e-4);
+  // ΔE94 weights by the reference's chroma: swapping the colours changes it.
+  EXPECT_NE(delta_e_94(a, b), delta_e_94(b, a));
+  // Parametric factors divide their term: kL = 2 halves a pure-lightness ΔE2000.
+  const glm::dvec3 grey1{40, 0, 0}, grey2{45, 0, 0};
+  EXPECT_NEAR(delta_e_2000(grey1, grey2, {2, 1, 1}), delta_e_2000(grey1, grey2) / 2, 1e-12);
 }
 
 }  // namespace

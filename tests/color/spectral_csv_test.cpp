@@ -97,6 +97,10 @@ TEST(ColorSpectralCsv, MissingFileAndWrongColumnCount) {
   const auto three = std::filesystem::temp_directory_path() / "valgus-three-columns.csv";
   std::ofstream(three) << "nm,x,y,z\n400,1,2,3\n410,1,2,3\n";
   EXPECT_THROW(load_spectrum_csv(three.string()), Error);
+  // A column picks one: by name, or by CSV column number (wavelength is 1).
+  EXPECT_EQ(load_spectrum_csv(three.string(), "y").values(), std::vector<double>({2, 2}));
+  EXPECT_EQ(load_spectrum_csv(three.string(), "4").values(), std::vector<double>({3, 3}));
+  for (const char* bad : {"w", "1", "5", "2.5"}) EXPECT_THROW(load_spectrum_csv(three.string(), bad), Error) << bad;
   std::filesystem::remove(three);
   EXPECT_THROW(parse("nm,v\n400,1\n410,2\n").spectrum("w"), Error);
 }

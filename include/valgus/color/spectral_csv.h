@@ -33,8 +33,12 @@ SpectralTable parse_spectral_csv(std::istream& in, const std::string& source,
                                  const SpectralCsvOptions& options = {});
 SpectralTable load_spectral_csv(const std::string& path, const SpectralCsvOptions& options = {});
 
-// A file holding exactly one spectrum (wavelength, value), read with the
-// interpolation CIE 167 recommends for its grid (recommended_interpolation).
-Spectrum load_spectrum_csv(const std::string& path, const SpectralCsvOptions& options = {});
+// One spectrum of a file, read with the interpolation CIE 167 recommends for
+// its grid (recommended_interpolation). `column` picks it: a header name, or
+// the CSV column number as text ("2" is the first value column, the
+// wavelength being column 1); empty means the file must hold exactly one.
+// Errors name the file and list its columns.
+Spectrum load_spectrum_csv(const std::string& path, const std::string& column = "",
+                           const SpectralCsvOptions& options = {});
 
 }  // namespace valgus
