@@ -14,7 +14,19 @@
 namespace valgus {
 
 enum class ShadingMode { flat, gouraud, phong };
-enum class ReflectionModel { phong, blinn_phong };
+// The lecture's empirical models, then the microfacet models of docs/shading.md.
+enum class ReflectionModel { phong, blinn_phong, cook_torrance_1982, cook_torrance, gltf_pbr };
+// Choices inside the modern `cook_torrance` model (docs/shading.md).
+enum class MicrofacetDistribution { beckmann, ggx };
+enum class MaskingShadowing { v_cavity, smith_separable, smith_height_correlated };
+enum class FresnelModel { schlick, dielectric, conductor };
+// Measured metals with tabulated complex indices (data/spectra/metals).
+enum class Metal { none, gold, silver, copper, aluminium };
+
+constexpr bool is_microfacet(ReflectionModel m) {
+  return m == ReflectionModel::cook_torrance_1982 || m == ReflectionModel::cook_torrance ||
+         m == ReflectionModel::gltf_pbr;
+}
 
 struct Camera {
   glm::vec3 eye{0, 0, 3};
@@ -27,6 +39,11 @@ struct Camera {
 
 enum class LightType { directional, point, spot };
 
+// How a point or spot light falls off (docs/shading.md, "Lights"): the
+// lecture's f_att and spot exponent, or KHR_lights_punctual's inverse square
+// law with its range window and smooth cone.
+enum class LightFalloff { lecture, gltf };
+
 struct Light {
   LightType type = LightType::directional;
   glm::vec3 color{1, 1, 1};     // L, linear RGB
@@ -37,7 +54,11 @@ struct Light {
   // f_att = min(1 / (c0 + c1 d + c2 d^2), 1) for point and spot lights.
   glm::vec3 attenuation{1, 0, 0};
   float exponent = 0;     // spot: max(-l.s, 0)^exponent
-  float cutoff_deg = 90;  // spot: half-angle of the cone, [0, 90]
+  float cutoff_deg = 90;  // spot: half-angle of the cone, [0, 90] (glTF: outerConeAngle)
+  LightFalloff falloff = LightFalloff::lecture;
+  // gltf falloff: range (0 = infinite) and the cone's innerConeAngle.
+  float range = 0;
+  float inner_cone_deg = 0;
 };
 
 struct Material {
@@ -49,6 +70,25 @@ struct Material {
   float shininess = 32;           // n
   glm::vec3 emission{0, 0, 0};    // E
   bool double_sided = false;
+  // Microfacet models (docs/shading.md). cook-torrance-1982 and
+  // cook-torrance: f = k_d diffuse / pi + k_s rho_s with the scalar weights
+  // below (k_d + k_s = 1 for the 1982 form); gltf-pbr: base_color, metallic,
+  // roughness as glTF's pbrMetallicRoughness.
+  float k_d = 1;                  // weight of the diffuse term
+  float k_s = 0;                  // weight of the specular term
+  float slope = 0.3f;             // m, Beckmann rms slope of the 1982 form, > 0
+  float roughness = 0.5f;         // cook-torrance, gltf-pbr: alpha = roughness^2, [0, 1]
+  float metallic = 1;             // gltf-pbr, [0, 1]
+  glm::vec3 base_color{1, 1, 1};  // gltf-pbr, linear
+  float alpha = 1;                // glTF baseColorFactor's alpha (opacity)
+  MicrofacetDistribution distribution = MicrofacetDistribution::ggx;
+  MaskingShadowing masking = MaskingShadowing::smith_height_correlated;
+  FresnelModel fresnel = FresnelModel::schlick;
+  glm::vec3 f0{0.04f, 0.04f, 0.04f};  // Schlick's reflectance at normal incidence
+  float ior = 1.5f;                   // exact dielectric Fresnel, > 0
+  Metal metal = Metal::none;          // exact conductor Fresnel from measured n, k
+  glm::vec3 eta{0.2f, 0.9f, 1.1f};    // exact conductor Fresnel: n per channel (when metal is none)
+  glm::vec3 kappa{3.9f, 2.4f, 2.2f};  // exact conductor Fresnel: k per channel
 };
 
 struct Object {

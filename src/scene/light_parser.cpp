@@ -26,12 +26,26 @@ Light parse_light(const json::Node& node) {
   }
   const bool spot = name == "spot";
   light.type = spot ? LightType::spot : LightType::point;
-  const json::Object obj = spot ? json::Object(node, {"type", "position", "direction", "color", "attenuation",
-                                                      "exponent", "cutoff"}, "for a spot light")
-                                : json::Object(node, {"type", "position", "color", "attenuation"},
-                                               "for a point light");
+  // "falloff": "gltf" swaps the lecture's attenuation and exponent for
+  // KHR_lights_punctual's range and inner cone (docs/shading.md, "Lights").
+  bool gltf = false;
+  if (auto f = node.is_object() ? node.member("falloff") : std::nullopt) {
+    const std::string v = f->string();
+    if (v != "lecture" && v != "gltf") f->fail("unknown falloff \"" + v + "\" (expected one of: lecture, gltf)");
+    gltf = v == "gltf";
+  }
+  light.falloff = gltf ? LightFalloff::gltf : LightFalloff::lecture;
+  const json::Object obj =
+      gltf ? (spot ? json::Object(node, {"type", "falloff", "position", "direction", "color", "range", "inner_cone",
+                                         "cutoff"}, "for a spot light with gltf falloff")
+                   : json::Object(node, {"type", "falloff", "position", "color", "range"},
+                                  "for a point light with gltf falloff"))
+           : (spot ? json::Object(node, {"type", "falloff", "position", "direction", "color", "attenuation",
+                                         "exponent", "cutoff"}, "for a spot light")
+                   : json::Object(node, {"type", "falloff", "position", "color", "attenuation"}, "for a point light"));
   light.position = obj.required("position").vec3();
   if (auto n = obj.get("color")) light.color = color(*n);
+  if (auto n = obj.get("range")) light.range = scene_values::non_negative(*n);
   if (auto n = obj.get("attenuation")) {
     const glm::vec3 c = n->vec3("[c0, c1, c2]");
     const std::vector<json::Node> e = n->elements();
@@ -44,6 +58,13 @@ Light parse_light(const json::Node& node) {
     light.direction = direction(obj.required("direction"));
     if (auto n = obj.get("exponent")) light.exponent = scene_values::non_negative(*n);
     if (auto n = obj.get("cutoff")) light.cutoff_deg = scene_values::in_range(*n, 0, 90, false);
+    if (auto n = obj.get("inner_cone")) {
+      light.inner_cone_deg = scene_values::in_range(*n, 0, 90, false);
+      if (light.inner_cone_deg >= light.cutoff_deg) {
+        n->fail("inner_cone must be less than cutoff (the outer cone), got " + scene_values::format(light.inner_cone_deg) +
+                " >= " + scene_values::format(light.cutoff_deg));
+      }
+    }
   }
   return light;
 }

@@ -76,9 +76,34 @@ NormalWeighting normal_weighting(const json::Node& node) {
 }
 
 ReflectionModel reflection_model(const json::Node& node) {
-  static constexpr std::array<std::pair<std::string_view, ReflectionModel>, 2> kChoices{{
-      {"phong", ReflectionModel::phong}, {"blinn-phong", ReflectionModel::blinn_phong}}};
+  static constexpr std::array<std::pair<std::string_view, ReflectionModel>, 5> kChoices{{
+      {"phong", ReflectionModel::phong},
+      {"blinn-phong", ReflectionModel::blinn_phong},
+      {"cook-torrance-1982", ReflectionModel::cook_torrance_1982},
+      {"cook-torrance", ReflectionModel::cook_torrance},
+      {"gltf-pbr", ReflectionModel::gltf_pbr}}};
   return choose(node, "reflection model", kChoices);
+}
+
+MicrofacetDistribution microfacet_distribution(const json::Node& node) {
+  static constexpr std::array<std::pair<std::string_view, MicrofacetDistribution>, 2> kChoices{{
+      {"beckmann", MicrofacetDistribution::beckmann}, {"ggx", MicrofacetDistribution::ggx}}};
+  return choose(node, "microfacet distribution", kChoices);
+}
+
+MaskingShadowing masking_shadowing(const json::Node& node) {
+  static constexpr std::array<std::pair<std::string_view, MaskingShadowing>, 3> kChoices{{
+      {"v-cavity", MaskingShadowing::v_cavity},
+      {"smith-separable", MaskingShadowing::smith_separable},
+      {"smith-height-correlated", MaskingShadowing::smith_height_correlated}}};
+  return choose(node, "masking-shadowing term", kChoices);
+}
+
+FresnelModel fresnel_model(const json::Node& node) {
+  static constexpr std::array<std::pair<std::string_view, FresnelModel>, 3> kChoices{{
+      {"schlick", FresnelModel::schlick}, {"dielectric", FresnelModel::dielectric},
+      {"conductor", FresnelModel::conductor}}};
+  return choose(node, "Fresnel term", kChoices);
 }
 
 }  // namespace valgus::scene_values

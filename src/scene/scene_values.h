@@ -20,6 +20,11 @@ float in_range(const json::Node& node, float lo, float hi, bool open);
 
 ShadingMode shading_mode(const json::Node& node);           // "flat" | "gouraud" | "phong"
 NormalWeighting normal_weighting(const json::Node& node);   // "unit" | "area" | "angle"
-ReflectionModel reflection_model(const json::Node& node);   // "phong" | "blinn-phong"
+// "phong" | "blinn-phong" | "cook-torrance-1982" | "cook-torrance" | "gltf-pbr"
+ReflectionModel reflection_model(const json::Node& node);
+MicrofacetDistribution microfacet_distribution(const json::Node& node);  // "beckmann" | "ggx"
+// "v-cavity" | "smith-separable" | "smith-height-correlated"
+MaskingShadowing masking_shadowing(const json::Node& node);
+FresnelModel fresnel_model(const json::Node& node);  // "schlick" | "dielectric" | "conductor"
 
 }  // namespace valgus::scene_values

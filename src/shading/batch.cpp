@@ -25,12 +25,31 @@ Kernel choose() {
   }
 }
 
+// The microfacet models, one point at a time through the scalar entry point
+// (reflection.h): one loop per model, chosen once per batch.
+template <ReflectionModel Model>
+void illuminate_points(const SurfaceTerms& s, std::span<const PreparedLight> lights, const glm::vec3& eye,
+                       const PointBatch& b) {
+  for (std::size_t i = 0; i < b.count; ++i) {
+    const glm::vec3 p(b.px[i], b.py[i], b.pz[i]), n(b.nx[i], b.ny[i], b.nz[i]);
+    const glm::vec3 c = illuminate<Model>(s, lights, p, n, glm::normalize(eye - p));
+    b.r[i] = c.x, b.g[i] = c.y, b.b[i] = c.z;
+  }
+}
+
 }  // namespace
 
 void illuminate_batch(ReflectionModel model, const SurfaceTerms& surface, std::span<const PreparedLight> lights,
                       const glm::vec3& eye, const PointBatch& batch) {
   static const Kernel kernel = choose();
-  kernel(model == ReflectionModel::blinn_phong, surface, lights, eye, batch);
+  switch (model) {
+    case ReflectionModel::phong:
+    case ReflectionModel::blinn_phong: return kernel(model == ReflectionModel::blinn_phong, surface, lights, eye, batch);
+    case ReflectionModel::cook_torrance_1982:
+      return illuminate_points<ReflectionModel::cook_torrance_1982>(surface, lights, eye, batch);
+    case ReflectionModel::cook_torrance: return illuminate_points<ReflectionModel::cook_torrance>(surface, lights, eye, batch);
+    case ReflectionModel::gltf_pbr: return illuminate_points<ReflectionModel::gltf_pbr>(surface, lights, eye, batch);
+  }
 }
 
 }  // namespace valgus::shading

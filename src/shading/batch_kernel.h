@@ -61,16 +61,30 @@ void Illuminate(const SurfaceTerms& s, const PreparedLight* lights, std::size_t 
         lx = hn::Mul(lx, inv);
         ly = hn::Mul(ly, inv);
         lz = hn::Mul(lz, inv);
-        const glm::vec3 c = light.attenuation;
-        const V denominator = hn::MulAdd(dist, hn::MulAdd(dist, hn::Set(d, c.z), hn::Set(d, c.y)), hn::Set(d, c.x));
-        scale = hn::IfThenElse(hn::Le(denominator, one), one, hn::Div(one, denominator));
-        scale = hn::IfThenZeroElse(at_light, scale);
-        if (light.type == LightType::spot) {
-          const V cos_angle = hn::Neg(Dot(lx, ly, lz, hn::Set(d, light.spot_axis.x), hn::Set(d, light.spot_axis.y),
-                                          hn::Set(d, light.spot_axis.z)));
-          const V spot = hn::IfThenElseZero(hn::Ge(cos_angle, hn::Set(d, light.cos_cutoff)),
-                                            light.exponent == 0.0f ? one : PowClamped(d, cos_angle, light.exponent));
-          scale = hn::Mul(scale, spot);
+        if (light.gltf) {
+          // gltf_distance_falloff and gltf_cone_falloff (light.h).
+          const V d2 = hn::Mul(dist, dist);
+          const V window = hn::Min(one, hn::Max(zero, hn::NegMulAdd(hn::Mul(d2, d2), hn::Set(d, light.inv_range4), one)));
+          scale = hn::IfThenZeroElse(at_light, hn::Div(window, d2));
+          if (light.type == LightType::spot) {
+            const V cos_angle = hn::Neg(Dot(lx, ly, lz, hn::Set(d, light.spot_axis.x), hn::Set(d, light.spot_axis.y),
+                                            hn::Set(d, light.spot_axis.z)));
+            const V t = hn::Min(one, hn::Max(zero, hn::MulAdd(cos_angle, hn::Set(d, light.cone_scale),
+                                                               hn::Set(d, light.cone_offset))));
+            scale = hn::Mul(scale, hn::Mul(t, t));
+          }
+        } else {
+          const glm::vec3 c = light.attenuation;
+          const V denominator = hn::MulAdd(dist, hn::MulAdd(dist, hn::Set(d, c.z), hn::Set(d, c.y)), hn::Set(d, c.x));
+          scale = hn::IfThenElse(hn::Le(denominator, one), one, hn::Div(one, denominator));
+          scale = hn::IfThenZeroElse(at_light, scale);
+          if (light.type == LightType::spot) {
+            const V cos_angle = hn::Neg(Dot(lx, ly, lz, hn::Set(d, light.spot_axis.x), hn::Set(d, light.spot_axis.y),
+                                            hn::Set(d, light.spot_axis.z)));
+            const V spot = hn::IfThenElseZero(hn::Ge(cos_angle, hn::Set(d, light.cos_cutoff)),
+                                              light.exponent == 0.0f ? one : PowClamped(d, cos_angle, light.exponent));
+            scale = hn::Mul(scale, spot);
+          }
         }
       }
       const V n_dot_l = Dot(nx, ny, nz, lx, ly, lz);

@@ -12,6 +12,12 @@ PreparedLight prepare(const Light& light) {
   p.attenuation = light.attenuation;
   p.exponent = light.exponent;
   p.cos_cutoff = std::cos(glm::radians(light.cutoff_deg));
+  p.gltf = light.falloff == LightFalloff::gltf;
+  const float r2 = light.range * light.range;
+  p.inv_range4 = light.range > 0 ? 1.0f / (r2 * r2) : 0.0f;
+  const float cos_inner = std::cos(glm::radians(light.inner_cone_deg));
+  p.cone_scale = 1.0f / std::max(0.001f, cos_inner - p.cos_cutoff);
+  p.cone_offset = -p.cos_cutoff * p.cone_scale;
   return p;
 }
 

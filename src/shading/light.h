@@ -23,6 +23,11 @@ struct PreparedLight {
   glm::vec3 attenuation;  // c0, c1, c2
   float exponent;
   float cos_cutoff;
+  // KHR_lights_punctual falloff (LightFalloff::gltf): 1 / range^4 (0 for an
+  // infinite range) and the smooth cone's scale and offset.
+  bool gltf;
+  float inv_range4;
+  float cone_scale, cone_offset;
 };
 
 PreparedLight prepare(const Light& light);
@@ -42,6 +47,21 @@ inline float spot_factor(const PreparedLight& light, const glm::vec3& l) {
   return std::pow(std::max(cos_angle, 0.0f), light.exponent);
 }
 
+// KHR_lights_punctual's recommended falloff of a point or spot light:
+//   inverse square with the range window  max(min(1 - (d / range)^4, 1), 0) / d^2
+//   and for a spot  t = clamp(cos_angle scale + offset, 0, 1), spot = t^2,
+//   scale = 1 / max(0.001, cos_inner - cos_outer), offset = -cos_outer scale.
+inline float gltf_distance_falloff(float inv_range4, float d) {
+  const float d2 = d * d;
+  const float window = std::clamp(1.0f - d2 * d2 * inv_range4, 0.0f, 1.0f);
+  return window / d2;
+}
+
+inline float gltf_cone_falloff(const PreparedLight& light, const glm::vec3& l) {
+  const float t = std::clamp(-glm::dot(l, light.spot_axis) * light.cone_scale + light.cone_offset, 0.0f, 1.0f);
+  return t * t;
+}
+
 // What one light delivers at point p: the direction l towards it and the
 // scalar f_att * spot by which its colour L is scaled.
 struct Incidence {
@@ -55,6 +75,11 @@ inline Incidence incidence(const PreparedLight& light, const glm::vec3& p) {
   const float d = glm::length(offset);
   if (d == 0.0f) return {glm::vec3(0), 0.0f};  // at the light itself: no direction, no light
   const glm::vec3 l = offset / d;
+  if (light.gltf) {
+    float scale = gltf_distance_falloff(light.inv_range4, d);
+    if (light.type == LightType::spot) scale *= gltf_cone_falloff(light, l);
+    return {l, scale};
+  }
   float scale = attenuation(light.attenuation, d);
   if (light.type == LightType::spot) scale *= spot_factor(light, l);
   return {l, scale};

@@ -4,9 +4,18 @@
 // phong:       spec = max(r.v, 0)^n,  r = 2 n (n.l) - l
 // blinn-phong: spec = max(n.h, 0)^n,  h = normalize(l + v)
 // spec = 0 where n.l <= 0 (the light is behind the surface).
+// The microfacet models (cook_torrance_1982.h, cook_torrance.h, gltf_pbr.h)
+// are BRDFs f(n, l, v); for them the sum is
+//   I = k_a A + E + sum_i f_att,i spot_i L_i (n.l_i) f(n, l_i, v)
+// (docs/shading.md). This is the one scalar entry point, per point and per
+// light, that both the rasterizer's batches and a ray tracer call.
 // The reflection model is a template parameter so that each model compiles
 // into its own loop with no per-pixel branch on it.
+#include "shading/cook_torrance.h"
+#include "shading/cook_torrance_1982.h"
+#include "shading/gltf_pbr.h"
 #include "shading/light.h"
+#include "shading/microfacet_terms.h"
 
 #include <valgus/scene.h>
 
@@ -24,10 +33,21 @@ struct SurfaceTerms {
   glm::vec3 k_d;
   glm::vec3 k_s;
   float n;         // shininess
+  MicrofacetTerms microfacet{};  // the microfacet models only
 };
 
 inline SurfaceTerms surface_terms(const Material& m, const glm::vec3& ambient) {
-  return {m.ambient * ambient + m.emission, m.diffuse, m.specular, m.shininess};
+  SurfaceTerms s{m.ambient * ambient + m.emission, m.diffuse, m.specular, m.shininess};
+  if (is_microfacet(m.model)) s.microfacet = microfacet_terms(m);
+  return s;
+}
+
+// The BRDF of a microfacet model at a lit point (n.l > 0).
+template <ReflectionModel Model>
+inline glm::vec3 brdf(const MicrofacetTerms& t, const glm::vec3& n, const glm::vec3& l, const glm::vec3& v) {
+  if constexpr (Model == ReflectionModel::cook_torrance_1982) return cook_torrance_1982(t, n, l, v);
+  else if constexpr (Model == ReflectionModel::cook_torrance) return cook_torrance(t, n, l, v);
+  else return gltf_pbr(t, n, l, v);
 }
 
 template <ReflectionModel Model>
@@ -56,16 +76,26 @@ inline glm::vec3 illuminate(const SurfaceTerms& s, std::span<const PreparedLight
     if (in.scale <= 0.0f) continue;
     const float n_dot_l = glm::dot(n, in.l);
     if (n_dot_l <= 0.0f) continue;  // both diffuse and specular vanish
-    const float spec = specular_term<Model>(n, in.l, v, n_dot_l, s.n);
-    I += in.scale * light.L * (s.k_d * n_dot_l + s.k_s * spec);
+    if constexpr (is_microfacet(Model)) {
+      I += in.scale * light.L * (n_dot_l * brdf<Model>(s.microfacet, n, in.l, v));
+    } else {
+      const float spec = specular_term<Model>(n, in.l, v, n_dot_l, s.n);
+      I += in.scale * light.L * (s.k_d * n_dot_l + s.k_s * spec);
+    }
   }
   return I;
 }
 
 inline glm::vec3 illuminate(ReflectionModel model, const SurfaceTerms& s, std::span<const PreparedLight> lights,
                             const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) {
-  return model == ReflectionModel::phong ? illuminate<ReflectionModel::phong>(s, lights, p, n, v)
-                                         : illuminate<ReflectionModel::blinn_phong>(s, lights, p, n, v);
+  switch (model) {
+    case ReflectionModel::phong: return illuminate<ReflectionModel::phong>(s, lights, p, n, v);
+    case ReflectionModel::blinn_phong: return illuminate<ReflectionModel::blinn_phong>(s, lights, p, n, v);
+    case ReflectionModel::cook_torrance_1982: return illuminate<ReflectionModel::cook_torrance_1982>(s, lights, p, n, v);
+    case ReflectionModel::cook_torrance: return illuminate<ReflectionModel::cook_torrance>(s, lights, p, n, v);
+    case ReflectionModel::gltf_pbr: return illuminate<ReflectionModel::gltf_pbr>(s, lights, p, n, v);
+  }
+  return s.base;
 }
 
 }  // namespace valgus::shading

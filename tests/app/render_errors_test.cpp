@@ -186,8 +186,8 @@ std::vector<BadInput> bad_inputs() {
                 R"({"materials": {"red": {}}, "objects": [{"mesh": )" + kTri + R"(, "material": "blue"}]})",
                 {"scene.json: objects[0].material: unknown material \"blue\""}),
       bad_scene("UnknownShading", scene(R"("shading": "toon")"), {"scene.json: shading:", "toon"}),
-      bad_scene("UnknownReflectionModel", with_material(R"("model": "cook-torrance")"),
-                {"scene.json: materials.m.model:", "cook-torrance"}),
+      bad_scene("UnknownReflectionModel", with_material(R"("model": "oren-nayar")"),
+                {"scene.json: materials.m.model:", "oren-nayar"}),
       // Wrong types.
       bad_scene("WidthString", scene(R"("image": {"width": "64"})"),
                 {"scene.json: image.width: expected an integer, got a string"}),

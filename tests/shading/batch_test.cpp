@@ -11,7 +11,7 @@
 namespace valgus::shading {
 namespace {
 
-void compare(ReflectionModel model, float shininess) {
+void compare(ReflectionModel model, float shininess, LightFalloff falloff = LightFalloff::lecture) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(-1, 1);
   const std::size_t n = 1000, cap = round_up_to_batch(n);
@@ -38,6 +38,9 @@ void compare(ReflectionModel model, float shininess) {
   spot.direction = {0.1f, 0, -1};
   spot.exponent = 7;
   spot.cutoff_deg = 30;
+  point.falloff = spot.falloff = falloff;
+  point.range = 1.5f;  // read by the gltf falloff only
+  spot.inner_cone_deg = 15;
   const auto lights = prepare(std::vector<Light>{dir, point, spot});
   const SurfaceTerms s{{0.05f, 0.04f, 0.03f}, {0.7f, 0.5f, 0.3f}, {0.4f, 0.4f, 0.4f}, shininess};
   const glm::vec3 eye(0.1f, -0.2f, 2);
@@ -58,6 +61,10 @@ void compare(ReflectionModel model, float shininess) {
 TEST(ShadingBatch, PhongMatchesScalar) { compare(ReflectionModel::phong, 32); }
 TEST(ShadingBatch, BlinnPhongMatchesScalar) { compare(ReflectionModel::blinn_phong, 12.5f); }
 TEST(ShadingBatch, ShininessZeroIsOne) { compare(ReflectionModel::phong, 0); }
+TEST(ShadingBatch, GltfLightsMatchScalar) {
+  compare(ReflectionModel::phong, 32, LightFalloff::gltf);
+  compare(ReflectionModel::blinn_phong, 12.5f, LightFalloff::gltf);
+}
 
 }  // namespace
 }  // namespace valgus::shading
