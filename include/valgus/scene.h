@@ -4,6 +4,7 @@
 // linear RGB, angles in degrees in files and radians nowhere in this struct
 // except where named *_rad.
 #include <valgus/mesh.h>
+#include <valgus/texture.h>
 
 #include <glm/glm.hpp>
 
@@ -59,6 +60,13 @@ struct Light {
   // gltf falloff: range (0 = infinite) and the cone's innerConeAngle.
   float range = 0;
   float inner_cone_deg = 0;
+  // Shadows (docs/design.md, "Ray tracing"): whether this light is tested
+  // for occlusion, and its size for soft shadows: a disc of `radius` facing
+  // the shaded point (point, spot), or a cone of directions of full angle
+  // `angle_deg` (directional, as the sun's 0.53 degrees). 0: a hard shadow.
+  bool shadows = false;
+  float radius = 0;
+  float angle_deg = 0;
 };
 
 struct Material {
@@ -85,10 +93,16 @@ struct Material {
   MaskingShadowing masking = MaskingShadowing::smith_height_correlated;
   FresnelModel fresnel = FresnelModel::schlick;
   glm::vec3 f0{0.04f, 0.04f, 0.04f};  // Schlick's reflectance at normal incidence
-  float ior = 1.5f;                   // exact dielectric Fresnel, > 0
   Metal metal = Metal::none;          // exact conductor Fresnel from measured n, k
   glm::vec3 eta{0.2f, 0.9f, 1.1f};    // exact conductor Fresnel: n per channel (when metal is none)
   glm::vec3 kappa{3.9f, 2.4f, 2.2f};  // exact conductor Fresnel: k per channel
+  // Whitted's global terms, for the ray tracer: k_r, the colour of a perfect
+  // mirror reflection added to the local lighting, and a dielectric of index
+  // of refraction `ior` (outside: 1) through which `transmission` of the
+  // light passes, split between reflection and refraction by Fresnel.
+  glm::vec3 mirror{0, 0, 0};
+  float transmission = 0;  // [0, 1]
+  float ior = 1.5f;        // > 0; also the exact dielectric Fresnel of the microfacet models
 };
 
 struct Object {
@@ -98,15 +112,37 @@ struct Object {
   glm::mat4 model{1.0f};       // M = T * Rz * Ry * Rx * S
 };
 
+// A camera that moves with the frame number (`render --frames A:B`;
+// camera_at_frame in valgus/camera_path.h, docs/scene-format.md "animation").
+struct CameraKey {
+  int frame = 0;
+  Camera camera;
+};
+
+struct CameraAnimation {
+  enum class Kind { none, turntable, keys };
+  Kind kind = Kind::none;
+  // turntable: the whole camera (eye, target, up) turns about the line
+  // through `center` along `axis` (unit), right-handed, by frame * degrees.
+  glm::vec3 axis{0, 1, 0};
+  glm::vec3 center{0, 0, 0};
+  float degrees_per_frame = 0;
+  // keys: frames strictly increasing; in between, eye, target, up and fov_y
+  // are interpolated linearly; outside, the nearest key is held.
+  std::vector<CameraKey> keys;
+};
+
 struct Scene {
   int width = 640;
   int height = 480;
   glm::vec3 background{0, 0, 0};
   Camera camera;
+  CameraAnimation camera_animation;
   glm::vec3 ambient{0, 0, 0};  // A
   std::vector<Light> lights;
   std::vector<Material> materials;
   std::vector<Mesh> meshes;
+  std::vector<Texture> textures;  // TextureRef::index points here
   std::vector<Object> objects;
 };
 

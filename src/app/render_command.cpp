@@ -1,11 +1,21 @@
 // `valgus render INPUT [-o OUT]`: a JSON scene file or a mesh file to an
 // image. With --repeat N the scene is loaded once and rendered N times, each
 // frame running the whole pipeline; --stats-json times the frames only.
+// With --frames A:B the scene's animated camera is rendered at frames A to B
+// (inclusive), one numbered file each (-o out_%04d.png).
+// --renderer ray traces the same scene (docs/design.md, "Ray tracing").
 #include "app/commands.h"
+#include "app/frame_range.h"
+#include "app/progress_bar.h"
+#include "app/render_timeout.h"
+#include "io/input_file.h"
 
+#include <valgus/camera_path.h>
 #include <valgus/error.h>
 #include <valgus/render.h>
+#include <valgus/tonemap.h>
 #include <valgus/scene_io.h>
+#include <valgus/trace.h>
 
 #include <nlohmann/json.hpp>
 
@@ -31,7 +41,41 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  std::string frames;  // "A:B", empty for a still
+  std::string renderer = "raster";
+  bool shadows = false;
+  int shadow_samples = 16;
+  int spp = 1;
+  int max_depth = 8;
+  bool quiet = false;
+  double timeout_s = 0;
+  std::uint64_t max_memory = 0;
+  bool allow_outside_paths = false;
+  double exposure = 0;  // EV
+  std::string tonemap = "none";
+  // Exposure or a tone map: the frame goes through linear floats first.
+  bool hdr() const { return exposure != 0 || tonemap != "none"; }
 };
+
+// --exposure and --tonemap, on the linear image just before it is written.
+void display(const RenderArgs& args, Image& image) {
+  if (args.hdr()) tonemap_image(image, tonemap_by_name(args.tonemap), float(args.exposure));
+}
+
+// Bytes per pixel the output holds at once: linear float RGB and the
+// writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
+constexpr double kExrBytesPerPixel = 24, kSrgbBytesPerPixel = 8;
+
+void check_image_memory(const std::string& output, const Scene& scene, bool linear, const LoadOptions& options) {
+  const double bytes = static_cast<double>(scene.width) * scene.height *
+                       (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel);
+  if (bytes > static_cast<double>(options.memory_limit())) {
+    throw Error(output + ": a " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
+                (linear ? " float" : " 8-bit") + " image needs about " +
+                format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
+                format_bytes(options.memory_limit()) + " (--max-memory)");
+  }
+}
 
 double peak_rss_mb() {
   rusage usage{};
@@ -43,7 +87,7 @@ double peak_rss_mb() {
 // each frame's time in ms.
 template <typename Target>
 std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
-                                  RenderStats& stats) {
+                                  RenderStats& stats, RenderTimeout& timeout) {
   Renderer renderer({args.threads});
   std::vector<double> ms;
   for (int i = 0; i < args.repeat; ++i) {
@@ -52,31 +96,69 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
-  if constexpr (std::is_same_v<Target, Image>)
+  timeout.start_writing();
+  if constexpr (std::is_same_v<Target, Image>) {
+    display(args, image);
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  else
+  } else
     write_image(output, image);
   return ms;
 }
 
+std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
+                                 TraceStats& stats) {
+  ProgressBar bar(!args.quiet);
+  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+  Image image;
+  std::vector<double> ms;
+  for (int i = 0; i < args.repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    tracer.render(scene, image, &stats);
+    const auto end = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  }
+  display(args, image);
+  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+  return ms;
+}
+
 void run(const RenderArgs& args) {
-  const std::string output =
-      args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
+  const std::string stem = std::filesystem::path(args.input).stem().string();
+  if (!args.frames.empty()) {
+    const FrameRange range = parse_frame_range(args.frames);
+    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
+    check_frame_pattern(pattern);
+    Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+    if (args.width) scene.width = args.width;
+    if (args.height) scene.height = args.height;
+    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    return;
+  }
+  const std::string output = args.output.empty() ? stem + ".png" : args.output;
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
-  const bool linear = image_format(output) == ImageFormat::exr;
-  Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+  const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
+  RenderTimeout timeout(args.timeout_s);
+  LoadOptions options;
+  options.allow_outside_paths = args.allow_outside_paths;
+  options.max_memory = args.max_memory;
+  Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
+  check_image_memory(output, scene, linear, options);
 
   RenderStats stats;
+  TraceStats rays;
   std::vector<double> ms;
-  if (linear) {
+  const bool ray = args.renderer == "ray";
+  if (ray) {
+    ms = trace_frames(args, scene, output, rays);
+  } else if (linear) {
     Image image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   } else {
     SrgbImage image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   }
 
   if (args.stats_json) {
@@ -85,13 +167,21 @@ void run(const RenderArgs& args) {
     const std::size_t n = sorted.size();
     const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
     // ordered_json: the keys in the order issue 2 gives them.
-    const nlohmann::ordered_json line = {{"frames", n},
-                                         {"median_ms", median},
-                                         {"min_ms", sorted.front()},
-                                         {"triangles", stats.triangles_in},
-                                         {"width", scene.width},
-                                         {"height", scene.height},
-                                         {"peak_rss_mb", peak_rss_mb()}};
+    nlohmann::ordered_json line = {{"frames", n},
+                                   {"median_ms", median},
+                                   {"min_ms", sorted.front()},
+                                   {"triangles", stats.triangles_in},
+                                   {"width", scene.width},
+                                   {"height", scene.height},
+                                   {"peak_rss_mb", peak_rss_mb()}};
+    if (ray) {
+      std::uint64_t triangles = 0;
+      for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
+      line["triangles"] = triangles;
+      line["camera_rays"] = rays.camera_rays;
+      line["secondary_rays"] = rays.secondary_rays;
+      line["shadow_rays"] = rays.shadow_rays;
+    }
     std::printf("%s\n", line.dump().c_str());
   }
 }
@@ -109,6 +199,33 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
+  cmd->add_option("--frames", args->frames,
+                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
+      ->excludes("--repeat")->excludes("--stats-json");
+  cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")
+      ->check(CLI::Range(-64.0, 64.0))->excludes("--frames");
+  cmd->add_option("--tonemap", args->tonemap, "none (default: exact), aces, agx or khronos-neutral (docs/shading.md)")
+      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}))->excludes("--frames");
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
+      ->check(CLI::IsMember({"raster", "ray"}));
+  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
+      ->check(CLI::Range(0, kMaxTraceDepth));
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-memory", args->max_memory,
+                  "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "
+                  "(default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--allow-outside-paths", args->allow_outside_paths,
+                "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
   cmd->callback([args] { run(*args); });
 }
 

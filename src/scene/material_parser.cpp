@@ -59,15 +59,16 @@ Material parse_material(const json::Node& node, const std::string& name) {
     case ReflectionModel::phong:
     case ReflectionModel::blinn_phong: {
       const json::Object obj(node, {"model", "ambient", "diffuse", "specular", "shininess", "emission",
-                                    "double_sided"});
+                                    "double_sided", "mirror", "transmission", "ior"});
       if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
       if (auto n = obj.get("specular")) m.specular = color(*n);
       if (auto n = obj.get("shininess")) m.shininess = scene_values::non_negative(*n);
+      if (auto n = obj.get("ior")) m.ior = positive(*n, "index of refraction");
       break;
     }
     case ReflectionModel::cook_torrance_1982: {
       const json::Object obj(node, {"model", "ambient", "diffuse", "k_d", "k_s", "m", "emission", "double_sided",
-                                    "fresnel", "f0", "ior", "metal", "n", "k"},
+                                    "fresnel", "f0", "ior", "metal", "n", "k", "mirror", "transmission"},
                              "for the cook-torrance-1982 model");
       if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
       if (auto n = obj.get("m")) m.slope = positive(*n, "the rms slope m");
@@ -87,7 +88,8 @@ Material parse_material(const json::Node& node, const std::string& name) {
     }
     case ReflectionModel::cook_torrance: {
       const json::Object obj(node, {"model", "ambient", "diffuse", "k_d", "k_s", "roughness", "distribution",
-                                    "masking", "emission", "double_sided", "fresnel", "f0", "ior", "metal", "n", "k"},
+                                    "masking", "emission", "double_sided", "fresnel", "f0", "ior", "metal", "n", "k",
+                                    "mirror", "transmission"},
                              "for the cook-torrance model");
       if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
       m.k_d = 0, m.k_s = 1;  // default: the specular lobe alone, as the model's name promises
@@ -101,7 +103,7 @@ Material parse_material(const json::Node& node, const std::string& name) {
     }
     case ReflectionModel::gltf_pbr: {
       const json::Object obj(node, {"model", "ambient", "base_color", "metallic", "roughness", "emission",
-                                    "double_sided"},
+                                    "double_sided", "mirror", "transmission"},
                              "for the gltf-pbr model");
       if (auto n = obj.get("base_color")) m.base_color = color(*n);
       if (auto n = obj.get("metallic")) m.metallic = unit_interval(*n);
@@ -113,6 +115,9 @@ Material parse_material(const json::Node& node, const std::string& name) {
   if (auto n = obj.member("ambient")) m.ambient = color(*n);
   if (auto n = obj.member("emission")) m.emission = color(*n);
   if (auto n = obj.member("double_sided")) m.double_sided = n->boolean();
+  // Whitted's global terms, read by the ray tracer for every model.
+  if (auto n = obj.member("mirror")) m.mirror = color(*n);
+  if (auto n = obj.member("transmission")) m.transmission = scene_values::in_range(*n, 0, 1, false);
   return m;
 }
 

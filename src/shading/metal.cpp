@@ -16,7 +16,7 @@ namespace valgus::shading {
 namespace {
 
 MetalTable compute_table(Metal metal) {
-  const SpectralTable nk = load_spectral_csv(data_path(metal_data_file(metal)));
+  const SpectralTable nk = load_data_table(metal_data_file(metal));
   const Spectrum n = nk.spectrum("n"), k = nk.spectrum("k");
   // The visible range of the CMFs, 1 nm, as the colour module integrates.
   const std::vector<double> wavelengths = wavelength_grid(360, 830, 1);

@@ -31,7 +31,7 @@ struct MetalTable {
 };
 
 // The table of a named metal, computed on first use (thread-safe) from the
-// data folder; throws valgus::Error naming the file when it is missing.
+// n, k table compiled into the library (valgus/color/data.h).
 const MetalTable& metal_table(Metal metal);
 
 // "Au" -> Metal::gold, ...; Metal::none for an unknown name.

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <type_traits>
 
 namespace valgus::shading {
 
@@ -67,33 +68,51 @@ inline float specular_term(const glm::vec3& n, const glm::vec3& l, const glm::ve
 }
 
 // p: the point, n: unit normal, v: unit vector towards the eye.
-template <ReflectionModel Model>
+// visibility(i, incidence) -> float: the fraction in [0, 1] of light i that
+// reaches p (shadows; 1 when nothing is in the way). It is asked only about
+// lights that would light p, so a renderer traces no shadow ray for a light
+// behind the surface or outside its cone.
+template <ReflectionModel Model, typename Visibility>
 inline glm::vec3 illuminate(const SurfaceTerms& s, std::span<const PreparedLight> lights, const glm::vec3& p,
-                            const glm::vec3& n, const glm::vec3& v) {
+                            const glm::vec3& n, const glm::vec3& v, Visibility&& visibility) {
   glm::vec3 I = s.base;
-  for (const PreparedLight& light : lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const PreparedLight& light = lights[i];
     const Incidence in = incidence(light, p);
     if (in.scale <= 0.0f) continue;
     const float n_dot_l = glm::dot(n, in.l);
     if (n_dot_l <= 0.0f) continue;  // both diffuse and specular vanish
+    const float seen = visibility(i, in);
+    if (seen <= 0.0f) continue;
     if constexpr (is_microfacet(Model)) {
-      I += in.scale * light.L * (n_dot_l * brdf<Model>(s.microfacet, n, in.l, v));
+      I += seen * in.scale * light.L * (n_dot_l * brdf<Model>(s.microfacet, n, in.l, v));
     } else {
       const float spec = specular_term<Model>(n, in.l, v, n_dot_l, s.n);
-      I += in.scale * light.L * (s.k_d * n_dot_l + s.k_s * spec);
+      I += seen * in.scale * light.L * (s.k_d * n_dot_l + s.k_s * spec);
     }
   }
   return I;
 }
 
+inline constexpr auto all_visible = [](std::size_t, const Incidence&) { return 1.0f; };
+
+template <ReflectionModel Model>
+inline glm::vec3 illuminate(const SurfaceTerms& s, std::span<const PreparedLight> lights, const glm::vec3& p,
+                            const glm::vec3& n, const glm::vec3& v) {
+  return illuminate<Model>(s, lights, p, n, v, all_visible);
+}
+
+template <typename Visibility = std::remove_cvref_t<decltype(all_visible)>>
 inline glm::vec3 illuminate(ReflectionModel model, const SurfaceTerms& s, std::span<const PreparedLight> lights,
-                            const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) {
+                            const glm::vec3& p, const glm::vec3& n, const glm::vec3& v,
+                            const Visibility& visibility = all_visible) {
   switch (model) {
-    case ReflectionModel::phong: return illuminate<ReflectionModel::phong>(s, lights, p, n, v);
-    case ReflectionModel::blinn_phong: return illuminate<ReflectionModel::blinn_phong>(s, lights, p, n, v);
-    case ReflectionModel::cook_torrance_1982: return illuminate<ReflectionModel::cook_torrance_1982>(s, lights, p, n, v);
-    case ReflectionModel::cook_torrance: return illuminate<ReflectionModel::cook_torrance>(s, lights, p, n, v);
-    case ReflectionModel::gltf_pbr: return illuminate<ReflectionModel::gltf_pbr>(s, lights, p, n, v);
+    case ReflectionModel::phong: return illuminate<ReflectionModel::phong>(s, lights, p, n, v, visibility);
+    case ReflectionModel::blinn_phong: return illuminate<ReflectionModel::blinn_phong>(s, lights, p, n, v, visibility);
+    case ReflectionModel::cook_torrance_1982:
+      return illuminate<ReflectionModel::cook_torrance_1982>(s, lights, p, n, v, visibility);
+    case ReflectionModel::cook_torrance: return illuminate<ReflectionModel::cook_torrance>(s, lights, p, n, v, visibility);
+    case ReflectionModel::gltf_pbr: return illuminate<ReflectionModel::gltf_pbr>(s, lights, p, n, v, visibility);
   }
   return s.base;
 }

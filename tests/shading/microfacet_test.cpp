@@ -190,7 +190,7 @@ TEST(Fresnel, DielectricClosedForms) {
 }
 
 TEST(Fresnel, ConductorNormalIncidenceAgainstGoldTable) {
-  const SpectralTable gold = load_spectral_csv(data_path(metal_data_file(Metal::gold)));
+  const SpectralTable gold = load_data_table(metal_data_file(Metal::gold));
   ASSERT_GT(gold.wavelengths.size(), 10u);
   for (std::size_t row = 0; row < gold.wavelengths.size(); row += 4) {
     const double n = gold.values[0][row], k = gold.values[1][row];
