@@ -9,6 +9,7 @@
 #include "app/progress_bar.h"
 #include "app/render_timeout.h"
 #include "io/input_file.h"
+#include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -41,6 +42,9 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  double timeout_s = 0;
+  std::uint64_t max_memory = 0;
+  bool allow_outside_paths = false;
   std::string frames;  // "A:B", empty for a still
   std::string renderer = "raster";
   bool shadows = false;
@@ -48,9 +52,6 @@ struct RenderArgs {
   int spp = 1;
   int max_depth = 8;
   bool quiet = false;
-  double timeout_s = 0;
-  std::uint64_t max_memory = 0;
-  bool allow_outside_paths = false;
   double exposure = 0;  // EV
   std::string tonemap = "none";
   // Exposure or a tone map: the frame goes through linear floats first.
@@ -85,38 +86,57 @@ double peak_rss_mb() {
 
 // Renders args.repeat frames into `image` and writes the last one; returns
 // each frame's time in ms.
-template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
-                                  RenderStats& stats, RenderTimeout& timeout) {
-  Renderer renderer({args.threads});
+// The rasterizer's shadows come from Embree occlusion rays: built here, once
+// per scene, handed to the Renderer through RenderOptions (raster/ never
+// includes trace/).
+std::unique_ptr<trace::EmbreeVisibility> raster_shadows(const RenderArgs& args, const Scene& scene) {
+  bool any = args.shadows;
+  for (const Light& l : scene.lights) any |= l.shadows;
+  if (!any) return nullptr;
+  auto shadows = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
+  shadows->update(scene);
+  return shadows;
+}
+
+// Each of `repeat` calls of frame() timed, in ms.
+template <typename Frame>
+std::vector<double> timed_frames(int repeat, Frame&& frame) {
   std::vector<double> ms;
-  for (int i = 0; i < args.repeat; ++i) {
+  for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    renderer.render(scene, image, &stats);
+    frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  return ms;
+}
+
+template <typename Target>
+std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
+                                  RenderStats& stats, RenderTimeout& timeout) {
+  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+  Renderer renderer({args.threads, shadows.get()});
+  const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
   timeout.start_writing();
   if constexpr (std::is_same_v<Target, Image>) {
     display(args, image);
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  } else
+  } else {
     write_image(output, image);
+  }
   return ms;
 }
 
 std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
-                                 TraceStats& stats) {
-  ProgressBar bar(!args.quiet);
-  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+                                 TraceStats& stats, RenderTimeout& timeout) {
   Image image;
   std::vector<double> ms;
-  for (int i = 0; i < args.repeat; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    tracer.render(scene, image, &stats);
-    const auto end = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  {
+    ProgressBar bar(!args.quiet);  // cleared before anything else is printed
+    RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+    ms = timed_frames(args.repeat, [&] { tracer.render(scene, image, &stats); });
   }
+  timeout.start_writing();
   display(args, image);
   write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   return ms;
@@ -124,14 +144,20 @@ std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, con
 
 void run(const RenderArgs& args) {
   const std::string stem = std::filesystem::path(args.input).stem().string();
+  LoadOptions options;
+  options.allow_outside_paths = args.allow_outside_paths;
+  options.max_memory = args.max_memory;
   if (!args.frames.empty()) {
     const FrameRange range = parse_frame_range(args.frames);
     const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
     check_frame_pattern(pattern);
-    Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
+    Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
     if (args.width) scene.width = args.width;
     if (args.height) scene.height = args.height;
-    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    check_image_memory(pattern, scene, image_format(pattern) == ImageFormat::exr, options);
+    // The camera moves, the geometry does not: one Embree scene serves every frame's shadows.
+    const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half);
     return;
   }
   const std::string output = args.output.empty() ? stem + ".png" : args.output;
@@ -139,20 +165,17 @@ void run(const RenderArgs& args) {
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
   RenderTimeout timeout(args.timeout_s);
-  LoadOptions options;
-  options.allow_outside_paths = args.allow_outside_paths;
-  options.max_memory = args.max_memory;
   Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
-  check_image_memory(output, scene, linear, options);
+  const bool ray = args.renderer == "ray";
+  check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
   RenderStats stats;
   TraceStats rays;
   std::vector<double> ms;
-  const bool ray = args.renderer == "ray";
   if (ray) {
-    ms = trace_frames(args, scene, output, rays);
+    ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {
     Image image;
     ms = render_frames(args, scene, output, image, stats, timeout);
@@ -199,23 +222,6 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
-  cmd->add_option("--frames", args->frames,
-                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
-      ->excludes("--repeat")->excludes("--stats-json");
-  cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")
-      ->check(CLI::Range(-64.0, 64.0))->excludes("--frames");
-  cmd->add_option("--tonemap", args->tonemap, "none (default: exact), aces, agx or khronos-neutral (docs/shading.md)")
-      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}))->excludes("--frames");
-  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
-      ->check(CLI::IsMember({"raster", "ray"}));
-  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
-  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
-      ->check(CLI::Range(1, kMaxSamplesPerPixel));
-  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
-      ->check(CLI::Range(1, kMaxSamplesPerPixel));
-  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
-      ->check(CLI::Range(0, kMaxTraceDepth));
-  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->add_option("--timeout", args->timeout_s,
                   "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
       ->check(CLI::PositiveNumber);
@@ -226,6 +232,24 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--allow-outside-paths", args->allow_outside_paths,
                 "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
+  cmd->add_option("--frames", args->frames,
+                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
+      ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
+      ->check(CLI::IsMember({"raster", "ray"}))
+      ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
+  cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")
+      ->check(CLI::Range(-64.0, 64.0))->excludes("--frames");
+  cmd->add_option("--tonemap", args->tonemap, "none (default: exact), aces, agx or khronos-neutral (docs/shading.md)")
+      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}))->excludes("--frames");
+  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
+      ->check(CLI::Range(0, kMaxTraceDepth));
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
   cmd->callback([args] { run(*args); });
 }
 

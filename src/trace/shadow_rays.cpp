@@ -4,6 +4,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,22 +18,36 @@ std::vector<ShadowLight> shadow_lights(const std::vector<Light>& lights, bool al
   return out;
 }
 
-float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
-                             SampleKey key, std::uint64_t& rays) const {
-  const ShadowLight& shadow = shadow_[i];
-  if (!shadow.casts) return 1.0f;
+namespace {
+
+// The segment to a point light stops just short of it, so that a surface
+// through the light's own position does not hide it.
+constexpr float kShort = 1.0f - 0x1p-12f;
+
+}  // namespace
+
+bool ShadowRays::soft(std::size_t i) const {
+  const float size = lights_[i].type == LightType::directional ? shadow_[i].tan_half_angle : shadow_[i].radius;
+  return size > 0.0f && strata_.count() > 1;
+}
+
+ShadowSegment ShadowRays::centre(std::size_t i, const shading::Incidence& in, const glm::vec3& p,
+                                 const glm::vec3& ng) const {
   const shading::PreparedLight& light = lights_[i];
   const glm::vec3 o = offset_origin(p, ng, in.l, scene_.extent());
-  const bool directional = light.type == LightType::directional;
-  const float size = directional ? shadow.tan_half_angle : shadow.radius;
-  // The segment to a point light stops just short of it, so that a surface
-  // through the light's own position does not hide it.
-  constexpr float kShort = 1.0f - 0x1p-12f;
-  const float tfar = directional ? std::numeric_limits<float>::infinity() : kShort;
-  if (size <= 0.0f || strata_.count() == 1) {
+  if (light.type == LightType::directional) return {o, in.l, std::numeric_limits<float>::infinity()};
+  return {o, light.position - o, kShort};
+}
+
+float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
+                             SampleKey key, std::uint64_t& rays) const {
+  if (!shadow_[i].casts) return 1.0f;
+  const ShadowSegment c = centre(i, in, p, ng);
+  if (!soft(i)) {
     ++rays;
-    return scene_.occluded(o, directional ? in.l : light.position - o, 0.0f, tfar) ? 0.0f : 1.0f;
+    return scene_.occluded(c.org, c.dir, 0.0f, c.tfar) ? 0.0f : 1.0f;
   }
+  const float size = lights_[i].type == LightType::directional ? shadow_[i].tan_half_angle : shadow_[i].radius;
   glm::vec3 t, b;
   orthonormal_basis(in.l, t, b);
   int seen = 0;
@@ -41,12 +56,50 @@ float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const 
   for (int k = 0; k < strata_.count(); ++k) {
     key.sample = (pixel_sample << 16) ^ static_cast<std::uint32_t>(k);
     const glm::vec2 d = size * concentric_disc(strata_.sample(k, key.hash()));
-    const glm::vec3 offset = d.x * t + d.y * b;
-    const glm::vec3 dir = directional ? in.l + offset : light.position + offset - o;
-    seen += !scene_.occluded(o, dir, 0.0f, tfar);
+    // A point of the disc facing p (directional: across l at unit distance).
+    seen += !scene_.occluded(c.org, c.dir + d.x * t + d.y * b, 0.0f, c.tfar);
   }
   rays += strata_.count();
   return float(seen) / float(strata_.count());
+}
+
+void ShadowRays::batch(const shading::ShadowBatch& b, std::uint32_t sample, std::vector<RTCRay>& stream,
+                       std::uint64_t& rays) const {
+  for (std::size_t k = 0; k < lights_.size(); ++k) {
+    float* visible = b.visible + k * b.stride;
+    if (!casts(k)) {
+      std::fill_n(visible, b.count, 1.0f);
+      continue;
+    }
+    const bool is_soft = soft(k);
+    stream.clear();
+    for (std::size_t i = 0; i < b.count; ++i) {
+      const glm::vec3 p(b.px[i], b.py[i], b.pz[i]), n(b.nx[i], b.ny[i], b.nz[i]), g(b.gx[i], b.gy[i], b.gz[i]);
+      const shading::Incidence in = shading::incidence(lights_[k], p);
+      // No ray where the light cannot light the point anyway: the shading
+      // sum gives it nothing there whatever the visibility.
+      if (in.scale <= 0.0f || glm::dot(n, in.l) <= 0.0f) {
+        visible[i] = 0.0f;
+        continue;
+      }
+      if (is_soft) {
+        visible[i] = visibility(k, in, p, g, {b.key[i], sample, 0, 0}, rays);
+        continue;
+      }
+      const ShadowSegment s = centre(k, in, p, g);
+      RTCRay ray;
+      EmbreeScene::set_ray(ray, s.org, s.dir, 0.0f, s.tfar);
+      ray.id = static_cast<unsigned>(i);
+      stream.push_back(ray);
+    }
+    if (stream.empty()) continue;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcOccluded1M(scene_.handle(), &context, stream.data(), static_cast<unsigned>(stream.size()), sizeof(RTCRay));
+    for (const RTCRay& ray : stream) visible[ray.id] = ray.tfar < 0 ? 0.0f : 1.0f;
+    rays += stream.size();
+  }
 }
 
 }  // namespace valgus::trace

@@ -109,6 +109,26 @@ TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
   expect_framed_square(read_png((dir / "square.png").string()), 80, 60);
 }
 
+// ---- --exposure / --tonemap -----------------------------------------------
+
+TEST(AppRenderCommand, ExposureScalesBeforeEncoding) {
+  const fs::path dir = testing::temp_dir("render-exposure");
+  // The square's 0.9 at -1 EV is 0.45; at -2 EV with Khronos PBR Neutral,
+  // 0.225 - 0.04 (the operator's offset, all channels above 0.08) = 0.185.
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 80 --height 60 --exposure -1 -o half.png");
+  expect_framed_square(read_png((dir / "half.png").string()), 80, 60, 0.45);
+  render_ok(dir, shell_quote(fixture("square.obj")) +
+                     " --width 80 --height 60 --exposure -2 --tonemap khronos-neutral -o neutral.png");
+  expect_framed_square(read_png((dir / "neutral.png").string()), 80, 60, 0.185);
+}
+
+TEST(AppRenderCommand, UnknownTonemapIsAUsageError) {
+  const fs::path dir = testing::temp_dir("render-tonemap-bad");
+  const auto r = run_render(dir, shell_quote(fixture("square.obj")) + " --tonemap reinhard -o out.png");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
 // ---- --width / --height ---------------------------------------------------
 
 TEST(AppRenderCommand, WidthAndHeightOverrideTheModelScene) {
