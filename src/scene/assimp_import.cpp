@@ -63,7 +63,7 @@ class Flattener {
       out_.mesh.triangle_material.clear();
       out_.materials.clear();
     }
-    for (unsigned i = 0; i < scene_.mNumLights; ++i) add_light(*scene_.mLights[i]);
+    for (unsigned i = 0; i < scene_.mNumLights; ++i) add_light(*scene_.mLights[i], i);
     return std::move(out_);
   }
 
@@ -114,21 +114,29 @@ class Flattener {
     if (index >= scene_.mNumMaterials || is_importer_default(index)) return kNoFileMaterial;
     if (auto it = material_index_.find(index); it != material_index_.end()) return it->second;
     const auto slot = static_cast<std::uint32_t>(out_.materials.size());
-    out_.materials.push_back(convert_material(*scene_.mMaterials[index]));
+    out_.materials.push_back(convert_material(*scene_.mMaterials[index], index));
     material_index_.emplace(index, slot);
     return slot;
   }
 
-  Material convert_material(const aiMaterial& m) const {
+  Material convert_material(const aiMaterial& m, unsigned index) const {
     Material out;
     aiString name;
     if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
     if (options_.gltf) {
-      // Metallic-roughness has no Phong terms yet: base colour is k_d (and
-      // k_a, so that ambient light shows the same colour), no specular.
-      out.diffuse = color_or(m, AI_MATKEY_BASE_COLOR, color_or(m, AI_MATKEY_COLOR_DIFFUSE, out.diffuse));
-      out.ambient = out.diffuse;
+      // pbrMetallicRoughness (docs/shading.md): the gltf-pbr model. The base
+      // colour is also k_a (so that an ambient term shows the same colour)
+      // and k_d (read if a viewer switches the material to Phong).
+      out.model = ReflectionModel::gltf_pbr;
+      aiColor4D base(1, 1, 1, 1);
+      if (m.Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) m.Get(AI_MATKEY_COLOR_DIFFUSE, base);
+      out.base_color = {base.r, base.g, base.b};
+      out.alpha = base.a;
+      out.diffuse = out.ambient = out.base_color;
       out.specular = glm::vec3(0);
+      out.metallic = 1, out.roughness = 1;  // glTF's defaults
+      m.Get(AI_MATKEY_METALLIC_FACTOR, out.metallic);
+      m.Get(AI_MATKEY_ROUGHNESS_FACTOR, out.roughness);
     } else {
       // MTL: Ka, Kd, Ks, Ns, Ke.
       out.ambient = color_or(m, AI_MATKEY_COLOR_AMBIENT, out.ambient);
@@ -138,6 +146,9 @@ class Flattener {
       if (m.Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS) out.shininess = ns;
     }
     out.emission = color_or(m, AI_MATKEY_COLOR_EMISSIVE, out.emission);
+    // KHR_materials_emissive_strength, which assimp 5.2 does not read.
+    const GltfExtras* extras = options_.gltf_extras;
+    if (extras && index < extras->emissive_strength.size()) out.emission *= extras->emissive_strength[index];
     int two_sided = 0;
     if (m.Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS) out.double_sided = two_sided != 0;
     check_material(out);
@@ -149,9 +160,12 @@ class Flattener {
         !finite_non_negative(m.emission) || !(m.shininess >= 0 && std::isfinite(m.shininess))) {
       throw Error(path_ + ": material \"" + m.name + "\": colours and shininess must be finite and >= 0");
     }
+    if (!(m.metallic >= 0 && m.metallic <= 1) || !(m.roughness >= 0 && m.roughness <= 1)) {
+      throw Error(path_ + ": material \"" + m.name + "\": metallicFactor and roughnessFactor must be in [0, 1]");
+    }
   }
 
-  void add_light(const aiLight& l) {
+  void add_light(const aiLight& l, unsigned index) {
     Light light;
     switch (l.mType) {
       case aiLightSource_DIRECTIONAL: light.type = LightType::directional; break;
@@ -167,15 +181,25 @@ class Flattener {
       if (!(glm::length(d) > 0)) throw Error(path_ + ": light \"" + l.mName.C_Str() + "\": zero direction");
       light.direction = glm::vec3(glm::normalize(d));
     }
-    // assimp gives colour x intensity and, for glTF point and spot lights,
-    // the inverse-square law (0, 0, 1).
+    // assimp gives colour x intensity: lux for directional lights, candela
+    // for point and spot lights.
     light.color = glm::vec3(l.mColorDiffuse.r, l.mColorDiffuse.g, l.mColorDiffuse.b);
     const glm::vec3 att(l.mAttenuationConstant, l.mAttenuationLinear, l.mAttenuationQuadratic);
-    if (att != glm::vec3(0)) light.attenuation = att;
-    if (light.type == LightType::spot) {
-      const SpotCone cone = spot_cone_from_gltf(l.mAngleInnerCone, l.mAngleOuterCone);
-      light.exponent = cone.exponent;
-      light.cutoff_deg = cone.cutoff_deg;
+    if (options_.gltf) {
+      // KHR_lights_punctual's own falloff: inverse square with the range
+      // window, the smooth cone between innerConeAngle and outerConeAngle.
+      light.falloff = LightFalloff::gltf;
+      const GltfExtras* extras = options_.gltf_extras;
+      if (extras && index < extras->light_range.size()) light.range = extras->light_range[index];
+      light.inner_cone_deg = float(glm::degrees(double(l.mAngleInnerCone)));
+      light.cutoff_deg = float(glm::degrees(double(l.mAngleOuterCone)));
+    } else {
+      if (att != glm::vec3(0)) light.attenuation = att;
+      if (light.type == LightType::spot) {
+        const SpotCone cone = spot_cone_from_gltf(l.mAngleInnerCone, l.mAngleOuterCone);
+        light.exponent = cone.exponent;
+        light.cutoff_deg = cone.cutoff_deg;
+      }
     }
     const glm::vec3& p = light.position;
     if (!finite_non_negative(light.color) || !finite_non_negative(att) || !std::isfinite(p.x + p.y + p.z)) {

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdint>
+#include <initializer_list>
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -490,13 +491,51 @@ class Checker {
   std::vector<Accessor> accessors_;
 };
 
+// A member path inside nested objects, or nothing when any step is missing
+// or not an object.
+std::optional<json::Node> nested(const json::Node& node, std::initializer_list<const char*> keys) {
+  std::optional<json::Node> n = node;
+  for (const char* key : keys) {
+    if (!n->is_object()) return std::nullopt;
+    n = n->member(key);
+    if (!n) return std::nullopt;
+  }
+  return n;
+}
+
+GltfExtras read_extras(const json::Node& root) {
+  GltfExtras extras;
+  if (auto materials = nested(root, {"materials"})) {
+    for (const json::Node& m : materials->elements()) {
+      float strength = 1;
+      if (auto s = nested(m, {"extensions", "KHR_materials_emissive_strength", "emissiveStrength"})) {
+        strength = s->number();
+        if (!(strength >= 0)) s->fail("must be >= 0, got " + std::to_string(strength));
+      }
+      extras.emissive_strength.push_back(strength);
+    }
+  }
+  if (auto lights = nested(root, {"extensions", "KHR_lights_punctual", "lights"})) {
+    for (const json::Node& l : lights->elements()) {
+      float range = 0;
+      if (auto r = nested(l, {"range"})) {
+        range = r->number();
+        if (!(range > 0)) r->fail("must be > 0, got " + std::to_string(range));
+      }
+      extras.light_range.push_back(range);
+    }
+  }
+  return extras;
+}
+
 }  // namespace
 
-void check_gltf(const std::string& path, const LoadOptions& options) {
+GltfExtras check_gltf(const std::string& path, const LoadOptions& options) {
   const Container container = open_container(path, read_file(path, options));
   const json::Json doc = json::parse(container.json, path);
   const json::Node root(doc, "", path);
   Checker(path, container, root, options).run();
+  return read_extras(root);
 }
 
 }  // namespace valgus

@@ -150,6 +150,34 @@ TEST(SceneGltf, MaterialFlagsAndEmission) {
   EXPECT_EQ(f.materials[0].emission, glm::vec3(0.25f, 0.5f, 1));
 }
 
+TEST(SceneGltf, MetallicRoughnessAndEmissiveStrength) {
+  test::TempDir dir;
+  json doc = box_json();
+  doc["materials"][0]["pbrMetallicRoughness"] = {{"baseColorFactor", {0.5, 0.25, 1, 0.75}},
+                                                 {"metallicFactor", 0.3},
+                                                 {"roughnessFactor", 0.6}};
+  doc["materials"][0]["emissiveFactor"] = {0.25, 0.5, 1};
+  doc["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 4;
+  const MeshFile f = read_mesh_file(write_gltf(dir, doc, box_bin()));
+  const Material& m = f.materials[0];
+  EXPECT_EQ(m.model, ReflectionModel::gltf_pbr);
+  EXPECT_EQ(m.base_color, glm::vec3(0.5f, 0.25f, 1));
+  EXPECT_EQ(m.alpha, 0.75f);
+  EXPECT_FLOAT_EQ(m.metallic, 0.3f);
+  EXPECT_FLOAT_EQ(m.roughness, 0.6f);
+  EXPECT_EQ(m.emission, glm::vec3(1, 2, 4));  // emissiveFactor x emissiveStrength
+}
+
+TEST(SceneGltf, MetallicRoughnessDefaultsAreOne) {
+  test::TempDir dir;
+  json doc = box_json();
+  doc["materials"][0].erase("pbrMetallicRoughness");
+  const MeshFile f = read_mesh_file(write_gltf(dir, doc, box_bin()));
+  EXPECT_EQ(f.materials[0].metallic, 1);
+  EXPECT_EQ(f.materials[0].roughness, 1);
+  EXPECT_EQ(f.materials[0].base_color, glm::vec3(1));
+}
+
 TEST(SceneGltf, PrimitiveWithoutMaterialGetsTheDefault) {
   test::TempDir dir;
   json doc = box_json();
@@ -206,7 +234,7 @@ TEST(SceneGltf, PunctualLights) {
   doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array({
       {{"type", "spot"}, {"color", {1, 0.5, 0.25}}, {"intensity", 2},
        {"spot", {{"innerConeAngle", 0.0}, {"outerConeAngle", std::acos(0.0)}}}},
-      {{"type", "point"}, {"intensity", 10}},
+      {{"type", "point"}, {"intensity", 10}, {"range", 7.5}},
       {{"type", "directional"}, {"color", {0, 1, 0}}}});
   // Spot at (1, 2, 3) turned by -90 deg about x (quaternion x, y, z, w):
   // its -Z axis then points along -Y. Point light at (0, 4, 0). The
@@ -224,16 +252,17 @@ TEST(SceneGltf, PunctualLights) {
   EXPECT_EQ(spot.color, glm::vec3(2, 1, 0.5f));  // colour x intensity
   EXPECT_NEAR(glm::length(spot.position - glm::vec3(1, 2, 3)), 0, 1e-6f);
   EXPECT_NEAR(glm::length(spot.direction - glm::vec3(0, -1, 0)), 0, 1e-6f);
-  EXPECT_EQ(spot.attenuation, glm::vec3(0, 0, 1));  // inverse square
-  // inner 0, outer 90 deg: half intensity where cos = 1/sqrt 2, so the
-  // exponent is exactly 2.
-  EXPECT_NEAR(spot.exponent, 2, 1e-5f);
+  // KHR_lights_punctual's own falloff, cone angles in degrees.
+  EXPECT_EQ(spot.falloff, LightFalloff::gltf);
+  EXPECT_NEAR(spot.inner_cone_deg, 0, 1e-5f);
   EXPECT_NEAR(spot.cutoff_deg, 90, 1e-4f);
+  EXPECT_EQ(spot.range, 0);  // none given: infinite
   const Light& point = f.lights[1];
   EXPECT_EQ(point.type, LightType::point);
   EXPECT_EQ(point.color, glm::vec3(10));
   EXPECT_NEAR(glm::length(point.position - glm::vec3(0, 4, 0)), 0, 1e-6f);
-  EXPECT_EQ(point.attenuation, glm::vec3(0, 0, 1));
+  EXPECT_EQ(point.falloff, LightFalloff::gltf);
+  EXPECT_EQ(point.range, 7.5f);
   const Light& sun = f.lights[2];
   EXPECT_EQ(sun.type, LightType::directional);
   EXPECT_EQ(sun.color, glm::vec3(0, 1, 0));
@@ -286,6 +315,19 @@ const BadGltf kBadGltf[] = {
      "indices must be unsigned byte, short or int scalars"},
     {"OnlyPoints", [](json& d, std::string&) { d["meshes"][0]["primitives"][0]["mode"] = 0; },
      "contains no triangles"},
+    {"NegativeEmissiveStrength",
+     [](json& d, std::string&) {
+       d["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = -1;
+     },
+     "materials[0].extensions.KHR_materials_emissive_strength.emissiveStrength: must be >= 0"},
+    {"ZeroLightRange",
+     [](json& d, std::string&) {
+       d["extensions"]["KHR_lights_punctual"]["lights"] = json::array({{{"type", "point"}, {"range", 0}}});
+     },
+     "extensions.KHR_lights_punctual.lights[0].range: must be > 0"},
+    {"RoughnessAboveOne",
+     [](json& d, std::string&) { d["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"] = 1.5; },
+     "material \"Red\": metallicFactor and roughnessFactor must be in [0, 1]"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Scene, SceneGltfErrors, testing::ValuesIn(kBadGltf),
