@@ -115,6 +115,10 @@ struct MaterialTextures {
   const TextureRef& operator[](TextureSlot s) const { return slots[static_cast<std::size_t>(s)]; }
 };
 
+// "baseColor", "metallicRoughness", "normal", "occlusion", "emissive",
+// "specular": the slot's name in messages (glTF's words).
+const char* texture_slot_name(TextureSlot slot);
+
 // ---- Decoding ---------------------------------------------------------------
 
 // An image's stored codes as the file holds them, before any interpretation:

@@ -2,6 +2,7 @@
 
 #include "geometry/weld.h"
 #include "scene/spot_cone.h"
+#include "scene/texture_files.h"
 
 #include <valgus/error.h>
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 namespace valgus {
@@ -52,11 +54,16 @@ class Flattener {
 
   MeshFile run() {
     add_node(*scene_.mRootNode, glm::dmat4(1.0));
+    finish_attributes();
     if (missing_normals_) {
-      // Without normals nothing distinguishes the copies of a corner that
-      // assimp makes where materials meet: join them again.
       out_.mesh.normals.clear();
-      weld_identical_positions(out_.mesh);
+      // Without normals (nor UVs or colours) nothing distinguishes the
+      // copies of a corner that assimp makes where materials meet: join them
+      // again. With UVs the copies at UV seams must stay apart (scene_mesh
+      // computes their normals over the faces at each position).
+      if (out_.mesh.uv0.empty() && out_.mesh.uv1.empty() && out_.mesh.colors.empty()) {
+        weld_identical_positions(out_.mesh);
+      }
     }
     const auto& tm = out_.mesh.triangle_material;
     if (std::all_of(tm.begin(), tm.end(), [](std::uint32_t m) { return m == kNoFileMaterial; })) {
@@ -64,6 +71,12 @@ class Flattener {
       out_.materials.clear();
     }
     for (unsigned i = 0; i < scene_.mNumLights; ++i) add_light(*scene_.mLights[i]);
+    if (std::all_of(out_.material_textures.begin(), out_.material_textures.end(), [](const MaterialTextures& m) {
+          return std::none_of(m.slots.begin(), m.slots.end(), [](const TextureRef& r) { return r.present(); });
+        })) {
+      out_.material_textures.clear();
+    }
+    out_.textures = options_.gltf_textures ? options_.gltf_textures->textures : mtl_textures_.take();
     return std::move(out_);
   }
 
@@ -90,7 +103,9 @@ class Flattener {
         }
       }
       missing_normals_ = missing_normals_ || !mesh.HasNormals();
+      add_vertex_attributes(mesh, glm::mat3(linear), mirrored);
       const std::uint32_t material = file_material(mesh.mMaterialIndex);
+      if (material != kNoFileMaterial) check_texcoords(mesh, material);
       for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines draw nothing
@@ -101,6 +116,63 @@ class Flattener {
       }
     }
     for (unsigned c = 0; c < node.mNumChildren; ++c) add_node(*node.mChildren[c], world);
+  }
+
+  // UV sets, colours and tangents, one per vertex of every sub-mesh; a
+  // sub-mesh without one gets a placeholder (UV (0, 0), colour white), and
+  // finish_attributes drops an attribute no sub-mesh has. Tangents are kept
+  // only when every sub-mesh has them (else they are generated for all).
+  void add_vertex_attributes(const aiMesh& mesh, const glm::mat3& linear, bool mirrored) {
+    Mesh& out = out_.mesh;
+    for (unsigned set = 0; set < 2; ++set) {
+      std::vector<glm::vec2>& uv = set == 0 ? out.uv0 : out.uv1;
+      const bool has = mesh.HasTextureCoords(set);
+      has_uv_[set] = has_uv_[set] || has;
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+        // assimp turns every format's v upwards (OpenGL's convention); glTF's
+        // runs down the image, which is ours.
+        uv.push_back(has ? glm::vec2(mesh.mTextureCoords[set][v].x, 1.0f - mesh.mTextureCoords[set][v].y)
+                         : glm::vec2(0.0f));
+      }
+    }
+    const bool colours = mesh.HasVertexColors(0);
+    has_colors_ = has_colors_ || colours;
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiColor4D c = colours ? mesh.mColors[0][v] : aiColor4D(1, 1, 1, 1);
+      out.colors.emplace_back(c.r, c.g, c.b, c.a);
+    }
+    const bool tangents = mesh.HasTangentsAndBitangents() && mesh.HasNormals();
+    all_tangents_ = all_tangents_ && tangents;
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      if (!tangents) {
+        out.tangents.emplace_back(0.0f);
+        continue;
+      }
+      // assimp keeps glTF's TANGENT xyz and turns its w into the bitangent
+      // w * (n x t); the sign comes back from that bitangent. A mirroring
+      // node flips the handedness.
+      const glm::vec3 n(mesh.mNormals[v].x, mesh.mNormals[v].y, mesh.mNormals[v].z);
+      const glm::vec3 t(mesh.mTangents[v].x, mesh.mTangents[v].y, mesh.mTangents[v].z);
+      const glm::vec3 b(mesh.mBitangents[v].x, mesh.mBitangents[v].y, mesh.mBitangents[v].z);
+      float w = glm::dot(glm::cross(n, t), b) < 0 ? -1.0f : 1.0f;
+      if (mirrored) w = -w;
+      const glm::vec3 world = linear * t;
+      const float length = glm::length(world);
+      if (!(length > 0) || !std::isfinite(length)) {
+        all_tangents_ = false;  // unusable: generate them all instead
+        out.tangents.emplace_back(0.0f);
+        continue;
+      }
+      out.tangents.emplace_back(world / length, w);
+    }
+  }
+
+  void finish_attributes() {
+    Mesh& out = out_.mesh;
+    if (!has_uv_[0]) out.uv0.clear();
+    if (!has_uv_[1]) out.uv1.clear();
+    if (!has_colors_) out.colors.clear();
+    if (!all_tangents_ || missing_normals_) out.tangents.clear();
   }
 
   bool is_importer_default(unsigned index) const {
@@ -115,6 +187,12 @@ class Flattener {
     if (auto it = material_index_.find(index); it != material_index_.end()) return it->second;
     const auto slot = static_cast<std::uint32_t>(out_.materials.size());
     out_.materials.push_back(convert_material(*scene_.mMaterials[index]));
+    if (options_.gltf_textures) {
+      const auto& refs = options_.gltf_textures->materials;
+      out_.material_textures.push_back(index < refs.size() ? refs[index] : MaterialTextures{});
+    } else {
+      out_.material_textures.push_back(mtl_textures(*scene_.mMaterials[index], out_.materials.back().name));
+    }
     material_index_.emplace(index, slot);
     return slot;
   }
@@ -141,6 +219,54 @@ class Flattener {
     int two_sided = 0;
     if (m.Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS) out.double_sided = two_sided != 0;
     check_material(out);
+    return out;
+  }
+
+  // A texture read through a UV set the sub-mesh does not have would sample
+  // one texel everywhere: the file is wrong.
+  void check_texcoords(const aiMesh& mesh, std::uint32_t material) const {
+    const MaterialTextures& refs = out_.material_textures[material];
+    for (std::size_t slot = 0; slot < refs.slots.size(); ++slot) {
+      const TextureRef& r = refs.slots[slot];
+      if (r.present() && !mesh.HasTextureCoords(r.texcoord)) {
+        throw Error(path_ + ": material \"" + out_.materials[material].name + "\": its " +
+                    texture_slot_name(static_cast<TextureSlot>(slot)) + " texture reads TEXCOORD_" +
+                    std::to_string(r.texcoord) + ", which mesh \"" + mesh.mName.C_Str() + "\" does not have");
+      }
+    }
+  }
+
+  // MTL maps through assimp: map_Kd (base colour), map_Ks, map_Ke (sRGB),
+  // norm and map_Bump (taken as a tangent-space normal map, as exporters
+  // write them). Paths are relative to the OBJ file.
+  MaterialTextures mtl_textures(const aiMaterial& m, const std::string& name) {
+    MaterialTextures out;
+    const struct {
+      aiTextureType type;
+      TextureSlot slot;
+      TextureEncoding encoding;
+      const char* key;
+    } maps[] = {{aiTextureType_DIFFUSE, TextureSlot::base_color, TextureEncoding::srgb, "map_Kd"},
+                {aiTextureType_SPECULAR, TextureSlot::specular, TextureEncoding::srgb, "map_Ks"},
+                {aiTextureType_EMISSIVE, TextureSlot::emissive, TextureEncoding::srgb, "map_Ke"},
+                {aiTextureType_NORMALS, TextureSlot::normal, TextureEncoding::linear, "norm"},
+                {aiTextureType_HEIGHT, TextureSlot::normal, TextureEncoding::linear, "map_Bump"}};
+    for (const auto& map : maps) {
+      aiString file;
+      aiTextureMapMode mode[3] = {aiTextureMapMode_Wrap, aiTextureMapMode_Wrap, aiTextureMapMode_Wrap};
+      if (out[map.slot].present() || m.GetTexture(map.type, 0, &file, nullptr, nullptr, nullptr, nullptr, mode) != AI_SUCCESS) {
+        continue;
+      }
+      Sampler sampler;
+      sampler.wrap_s = mode[0] == aiTextureMapMode_Clamp ? TextureWrap::clamp_to_edge : TextureWrap::repeat;
+      sampler.wrap_t = mode[1] == aiTextureMapMode_Clamp ? TextureWrap::clamp_to_edge : TextureWrap::repeat;
+      std::string relative = file.C_Str();
+      std::replace(relative.begin(), relative.end(), '\\', '/');  // files written on Windows
+      const std::string full = (std::filesystem::path(path_).parent_path() / relative).string();
+      const std::string where = path_ + ": material \"" + name + "\": " + map.key + ": ";
+      out[map.slot].index = mtl_textures_.index(full, map.encoding,
+                                                [&] { return load_texture(full, nullptr, map.encoding, sampler, where); });
+    }
     return out;
   }
 
@@ -189,6 +315,10 @@ class Flattener {
   const AssimpOptions& options_;
   MeshFile out_;
   bool missing_normals_ = false;
+  bool has_uv_[2] = {false, false};
+  bool has_colors_ = false;
+  bool all_tangents_ = true;
+  TextureTable mtl_textures_;
   std::map<unsigned, std::uint32_t> material_index_;
 };
 
@@ -196,11 +326,10 @@ class Flattener {
 
 MeshFile import_with_assimp(const std::string& path, const AssimpOptions& options) {
   Assimp::Importer importer;
-  // We draw no textures, vertex colours or animation yet: dropping them
-  // before JoinIdenticalVertices lets UV seams share vertices, so that
-  // computed normals stay smooth across them.
-  int remove = aiComponent_TEXCOORDS | aiComponent_COLORS | aiComponent_TANGENTS_AND_BITANGENTS |
-               aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS | aiComponent_TEXTURES | aiComponent_CAMERAS;
+  // UVs, vertex colours and tangents are kept; what we do not draw (bones,
+  // animation, cameras, embedded textures: glTF images are read from the
+  // file itself, gltf_textures.cpp) is dropped before JoinIdenticalVertices.
+  int remove = aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS | aiComponent_TEXTURES | aiComponent_CAMERAS;
   if (!options.keep_normals) remove |= aiComponent_NORMALS;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, remove);
   // No aiProcess_GenNormals / GenSmoothNormals: normals are ours to compute.

@@ -1,6 +1,7 @@
 #pragma once
 // Mesh files read through assimp (glTF/glb, OBJ+MTL, STL and whatever else
 // assimp 5.2 knows), flattened into one MeshFile in the file's world space.
+#include "scene/gltf_textures.h"
 #include "scene/mesh_file.h"
 
 #include <string>
@@ -15,6 +16,10 @@ struct AssimpOptions {
   // after the materials the file uses, so it is the last one. For other
   // formats assimp's default is recognised by its name.
   bool gltf = false;
+  // glTF: the materials' texture references read from the file's JSON,
+  // indexed like assimp's materials (the file's order). Null for other
+  // formats, whose texture maps (MTL map_Kd, ...) come from assimp.
+  const GltfTextures* gltf_textures = nullptr;
 };
 
 MeshFile import_with_assimp(const std::string& path, const AssimpOptions& options);

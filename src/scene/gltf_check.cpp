@@ -61,7 +61,9 @@ Container open_container(const std::string& path, const std::string& bytes) {
   return c;
 }
 
-int base64_value(char ch) {
+}  // namespace
+
+static int base64_value(char ch) {
   if (ch >= 'A' && ch <= 'Z') return ch - 'A';
   if (ch >= 'a' && ch <= 'z') return ch - 'a' + 26;
   if (ch >= '0' && ch <= '9') return ch - '0' + 52;
@@ -101,6 +103,8 @@ std::string percent_decode(const std::string& uri) {
   return out;
 }
 
+namespace {
+
 std::size_t component_size(std::int64_t component_type) {
   switch (component_type) {
     case 5120: case 5121: return 1;  // (unsigned) byte
@@ -133,9 +137,7 @@ class Checker {
   }
 
  private:
-  struct View {
-    std::size_t buffer, offset, length, stride;
-  };
+  using View = GltfBufferView;
   struct Accessor {
     std::optional<std::size_t> view;
     std::size_t offset, count, element, component;
@@ -322,6 +324,8 @@ class Checker {
   const std::string& path_;
   const Container& container_;
   const json::Node& root_;
+
+ public:
   std::vector<std::string> buffers_;
   std::vector<View> views_;
   std::vector<Accessor> accessors_;
@@ -329,11 +333,29 @@ class Checker {
 
 }  // namespace
 
-void check_gltf(const std::string& path) {
+// Extensions whose data we cannot decode: a file that requires them cannot be
+// drawn as its author meant.
+void check_required_extensions(const json::Node& root) {
+  const auto required = root.member("extensionsRequired");
+  if (!required) return;
+  for (const json::Node& e : required->elements()) {
+    const std::string name = e.string();
+    if (name == "KHR_texture_basisu") e.fail("KHR_texture_basisu (KTX2/Basis textures) is not supported");
+    if (name == "KHR_draco_mesh_compression") e.fail("KHR_draco_mesh_compression (Draco meshes) is not supported");
+  }
+}
+
+GltfData check_gltf(const std::string& path) {
   const Container container = open_container(path, read_file(path));
-  const json::Json doc = json::parse(container.json, path);
-  const json::Node root(doc, "", path);
-  Checker(path, container, root).run();
+  GltfData data;
+  data.doc = json::parse(container.json, path);
+  const json::Node root(data.doc, "", path);
+  check_required_extensions(root);
+  Checker checker(path, container, root);
+  checker.run();
+  data.buffers = std::move(checker.buffers_);
+  data.views = std::move(checker.views_);
+  return data;
 }
 
 }  // namespace valgus

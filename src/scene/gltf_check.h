@@ -3,14 +3,39 @@
 // assimp 5.2 does not check: it reads past buffer views when accessors
 // overrun them, silently drops triangles whose indices are out of range, and
 // can hang on a GLB whose chunk lengths exceed the file.
+#include "scene/json_node.h"
+
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace valgus {
+
+struct GltfBufferView {
+  std::size_t buffer, offset, length, stride;
+};
+
+// What check_gltf read and checked, for the readers of what assimp does not
+// give us (images and material texture references, gltf_textures.h).
+struct GltfData {
+  json::Json doc;
+  std::vector<std::string> buffers;
+  std::vector<GltfBufferView> views;
+};
 
 // Throws valgus::Error "path: what" (with the JSON key, or line:column for
 // malformed JSON) when the GLB container is broken, a buffer is shorter than
 // its byteLength, a buffer view or accessor reaches past its buffer, a
 // primitive's attributes disagree in count, or an index is out of range.
-void check_gltf(const std::string& path);
+// The payload of a base64 data: URI (the text after the comma); nullopt
+// for a character outside the base64 alphabet.
+std::optional<std::string> decode_base64(const std::string& text);
+// A relative URI's %XX escapes decoded, as glTF URIs are written.
+std::string percent_decode(const std::string& uri);
+
+// KHR_texture_basisu and KHR_draco_mesh_compression in extensionsRequired
+// are named as unsupported.
+GltfData check_gltf(const std::string& path);
 
 }  // namespace valgus

@@ -5,6 +5,7 @@
 #include "scene/assimp_import.h"
 #include "scene/file_access.h"
 #include "scene/gltf_check.h"
+#include "scene/gltf_textures.h"
 #include "scene/ply_reader.h"
 
 #include <valgus/error.h>
@@ -52,9 +53,11 @@ MeshFile read_mesh_file(const std::string& path) {
   if (ext == ".ply") {
     file = read_ply(path, read_file(path));
   } else if (ext == ".gltf" || ext == ".glb") {
-    check_gltf(path);
+    const GltfData data = check_gltf(path);
+    const GltfTextures textures = read_gltf_textures(path, data);
     AssimpOptions options;
     options.gltf = true;
+    options.gltf_textures = &textures;
     file = import_with_assimp(path, options);
   } else {
     AssimpOptions options;

@@ -1,6 +1,7 @@
 #include "scene/ply_reader.h"
 
 #include <valgus/error.h>
+#include <valgus/texture.h>
 
 #include <bit>
 #include <charconv>
@@ -251,6 +252,13 @@ class PlyParser {
       if (e.properties[p].list_count) fail_("vertex property " + e.properties[p].name + " is a list");
     }
     const bool normals = nx >= 0 && ny >= 0 && nz >= 0;
+    const int red = find_property(e, "red"), green = find_property(e, "green"), blue = find_property(e, "blue");
+    const int alpha = find_property(e, "alpha");
+    const bool colours = red >= 0 && green >= 0 && blue >= 0;
+    int u = find_property(e, "u"), v = find_property(e, "v");
+    if (u < 0 || v < 0) u = find_property(e, "s"), v = find_property(e, "t");
+    if (u < 0 || v < 0) u = find_property(e, "texture_u"), v = find_property(e, "texture_v");
+    const bool uvs = u >= 0 && v >= 0;
     reserve_for(e);
     out_.mesh.positions.reserve(e.count);
     if (normals) out_.mesh.normals.reserve(e.count);
@@ -259,8 +267,27 @@ class PlyParser {
       for (std::size_t p = 0; p < e.properties.size(); ++p) values[p] = read_property(e.properties[p], e, i);
       out_.mesh.positions.emplace_back(values[x], values[y], values[z]);
       if (normals) out_.mesh.normals.emplace_back(values[nx], values[ny], values[nz]);
+      if (colours) {
+        out_.mesh.colors.emplace_back(colour(e.properties[red], values[red], true),
+                                      colour(e.properties[green], values[green], true),
+                                      colour(e.properties[blue], values[blue], true),
+                                      alpha >= 0 ? colour(e.properties[alpha], values[alpha], false) : 1.0f);
+      }
+      // PLY's v runs up the image (as OBJ's); glTF's, ours, runs down.
+      if (uvs) out_.mesh.uv0.emplace_back(values[u], 1.0 - values[v]);
     }
     vertex_count_ += e.count;
+  }
+
+  // Integer colours are 8/16-bit display codes, sRGB-encoded as scanners and
+  // MeshLab write them (alpha is linear); float colours are taken as linear.
+  float colour(const Property& p, double value, bool srgb) {
+    if (p.list_count) fail_("vertex property " + p.name + " is a list");
+    if (!is_integer(p.type)) return static_cast<float>(value);
+    const unsigned max_code = size_of(p.type) == 1 ? 255u : 65535u;
+    if (!(value >= 0 && value <= max_code)) fail_("vertex colour " + p.name + " out of range [0, " + std::to_string(max_code) + "]");
+    const auto code = static_cast<unsigned>(value);
+    return srgb ? srgb_code_to_linear(code, max_code) : static_cast<float>(double(code) / max_code);
   }
 
   // Lists are read and dropped: only their length matters to advance.

@@ -1,5 +1,7 @@
 #include "scene/scene_meshes.h"
 
+#include "geometry/weld.h"
+
 #include <utility>
 
 namespace valgus {
@@ -8,10 +10,37 @@ Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacemen
   Mesh mesh;
   mesh.positions = std::move(file.mesh.positions);
   mesh.triangles = std::move(file.mesh.triangles);
-  if (file.mesh.normals.empty()) {
+  mesh.uv0 = std::move(file.mesh.uv0);
+  mesh.uv1 = std::move(file.mesh.uv1);
+  mesh.colors = std::move(file.mesh.colors);
+  mesh.tangents = std::move(file.mesh.tangents);
+  if (file.mesh.normals.empty() && (!mesh.uv0.empty() || !mesh.uv1.empty() || !mesh.colors.empty())) {
+    // Corners split only by their UVs or colours (seams) are one point of
+    // the surface: the normal is computed over all faces at that position,
+    // so that it stays smooth across the seam.
+    const std::vector<std::uint32_t> ids = identical_position_ids(mesh.positions);
+    Mesh joined;
+    joined.positions = mesh.positions;
+    joined.triangles.reserve(mesh.triangles.size());
+    for (const glm::uvec3& t : mesh.triangles) joined.triangles.emplace_back(ids[t[0]], ids[t[1]], ids[t[2]]);
+    compute_vertex_normals(joined, weighting);
+    mesh.normals.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) mesh.normals[i] = joined.normals[ids[i]];
+  } else if (file.mesh.normals.empty()) {
     compute_vertex_normals(mesh, weighting);
   } else {
     mesh.normals = std::move(file.mesh.normals);
+  }
+  // Tangents are generated only for what needs them: a normal map, through
+  // the UV set it reads (the first such material decides; glTF files that
+  // mix sets for normal maps within one mesh are not known to exist).
+  if (mesh.tangents.empty()) {
+    for (const MaterialTextures& m : file.material_textures) {
+      if (m[TextureSlot::normal].present()) {
+        compute_vertex_tangents(mesh, m[TextureSlot::normal].texcoord);
+        break;
+      }
+    }
   }
   if (mirrored) {
     for (glm::uvec3& t : mesh.triangles) std::swap(t[1], t[2]);
@@ -23,6 +52,20 @@ Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacemen
     }
   }
   return mesh;
+}
+
+std::vector<MaterialTextures> join_file_textures(Scene& scene, MeshFile& file) {
+  const auto first = static_cast<std::int32_t>(scene.textures.size());
+  for (Texture& t : file.textures) scene.textures.push_back(std::move(t));
+  file.textures.clear();
+  std::vector<MaterialTextures> refs(file.materials.size());
+  for (std::size_t m = 0; m < refs.size() && m < file.material_textures.size(); ++m) {
+    refs[m] = file.material_textures[m];
+    for (TextureRef& r : refs[m].slots) {
+      if (r.present()) r.index += first;
+    }
+  }
+  return refs;
 }
 
 std::uint32_t add_default_material(Scene& scene) {

@@ -23,6 +23,12 @@ struct MaterialPlacement {
 Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacement* placement,
                 bool mirrored);
 
+// Appends the file's textures to scene.textures and returns its materials'
+// texture references re-indexed to the scene (parallel to file.materials;
+// empty references when the file has none): what a Material takes where the
+// file's materials join the scene.
+std::vector<MaterialTextures> join_file_textures(Scene& scene, MeshFile& file);
+
 // Appends the default material (scene.h's Material defaults, named
 // "default") and returns its index.
 std::uint32_t add_default_material(Scene& scene);

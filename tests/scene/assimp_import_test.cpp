@@ -17,8 +17,8 @@ namespace {
 void expect_vec(const glm::vec3& got, const glm::vec3& want) { expect_near_vec(got, want, 1e-6f); }
 
 // A quad (material "gold") and a triangle sharing its edge 2-3 (material
-// "glow"), with UVs that differ on the shared corners: once UVs are dropped
-// the corners are joined, so 5 distinct positions remain.
+// "glow"), with UVs that differ on the shared corners: those corners stay
+// two vertices each (7 in all), one per UV.
 const char* kObj =
     "mtllib two.mtl\n"
     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 2 0\n"
@@ -34,8 +34,17 @@ TEST(SceneAssimp, ObjWithMtlMaterials) {
   dir.write("two.mtl", kMtl);
   const MeshFile f = read_mesh_file(dir.write("two.obj", kObj));
   ASSERT_EQ(f.mesh.triangles.size(), 3u);
-  EXPECT_EQ(f.mesh.positions.size(), 5u);
+  EXPECT_EQ(f.mesh.positions.size(), 7u);
   EXPECT_TRUE(f.mesh.normals.empty());  // no vn lines: computed later
+  ASSERT_EQ(f.mesh.uv0.size(), 7u);
+  EXPECT_TRUE(f.mesh.uv1.empty());
+  EXPECT_TRUE(f.mesh.colors.empty());
+  // vt 1 1 on the quad's corner (1, 1, 0): OBJ's v runs up, ours down.
+  bool found = false;
+  for (std::size_t i = 0; i < 7; ++i) {
+    if (f.mesh.positions[i] == glm::vec3(1, 1, 0) && f.mesh.uv0[i] == glm::vec2(1, 0)) found = true;
+  }
+  EXPECT_TRUE(found);
   ASSERT_EQ(f.materials.size(), 2u);
   ASSERT_EQ(f.mesh.triangle_material.size(), 3u);
   const Material& gold = f.materials[f.mesh.triangle_material[0]];
