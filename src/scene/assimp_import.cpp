@@ -55,6 +55,7 @@ class Flattener {
   MeshFile run() {
     add_node(*scene_.mRootNode, glm::dmat4(1.0));
     finish_attributes();
+    check_texcoords();
     if (missing_normals_) {
       out_.mesh.normals.clear();
       // Without normals (nor UVs or colours) nothing distinguishes the
@@ -76,7 +77,7 @@ class Flattener {
         })) {
       out_.material_textures.clear();
     }
-    out_.textures = options_.gltf_textures ? options_.gltf_textures->textures : mtl_textures_.take();
+    out_.textures = options_.gltf_textures ? std::move(options_.gltf_textures->textures) : mtl_textures_.take();
     return std::move(out_);
   }
 
@@ -105,7 +106,6 @@ class Flattener {
       missing_normals_ = missing_normals_ || !mesh.HasNormals();
       add_vertex_attributes(mesh, glm::mat3(linear), mirrored);
       const std::uint32_t material = file_material(mesh.mMaterialIndex);
-      if (material != kNoFileMaterial) check_texcoords(mesh, material);
       for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
         if (face.mNumIndices != 3) continue;  // points and lines draw nothing
@@ -222,16 +222,26 @@ class Flattener {
     return out;
   }
 
-  // A texture read through a UV set the sub-mesh does not have would sample
-  // one texel everywhere: the file is wrong.
-  void check_texcoords(const aiMesh& mesh, std::uint32_t material) const {
-    const MaterialTextures& refs = out_.material_textures[material];
-    for (std::size_t slot = 0; slot < refs.slots.size(); ++slot) {
-      const TextureRef& r = refs.slots[slot];
-      if (r.present() && !mesh.HasTextureCoords(r.texcoord)) {
-        throw Error(path_ + ": material \"" + out_.materials[material].name + "\": its " +
-                    texture_slot_name(static_cast<TextureSlot>(slot)) + " texture reads TEXCOORD_" +
-                    std::to_string(r.texcoord) + ", which mesh \"" + mesh.mName.C_Str() + "\" does not have");
+  // A texture read through a UV set no part of the mesh has is an error in
+  // the file. A sub-mesh without the set (while others have it) reads UV
+  // (0, 0), as the Khronos Sample Viewer does with a missing attribute: the
+  // Khronos TextureSettingsTest's background is such a mesh.
+  void check_texcoords() const {
+    const auto& tm = out_.mesh.triangle_material;
+    std::vector<bool> used(out_.materials.size(), false);
+    for (std::uint32_t m : tm) {
+      if (m != kNoFileMaterial) used[m] = true;
+    }
+    for (std::size_t material = 0; material < out_.material_textures.size(); ++material) {
+      const MaterialTextures& refs = out_.material_textures[material];
+      for (std::size_t slot = 0; used[material] && slot < refs.slots.size(); ++slot) {
+        const TextureRef& r = refs.slots[slot];
+        const auto& uv = r.texcoord == 0 ? out_.mesh.uv0 : out_.mesh.uv1;
+        if (r.present() && uv.empty()) {
+          throw Error(path_ + ": material \"" + out_.materials[material].name + "\": its " +
+                      texture_slot_name(static_cast<TextureSlot>(slot)) + " texture reads TEXCOORD_" +
+                      std::to_string(r.texcoord) + ", which the mesh does not have");
+        }
       }
     }
   }

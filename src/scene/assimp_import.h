@@ -19,7 +19,7 @@ struct AssimpOptions {
   // glTF: the materials' texture references read from the file's JSON,
   // indexed like assimp's materials (the file's order). Null for other
   // formats, whose texture maps (MTL map_Kd, ...) come from assimp.
-  const GltfTextures* gltf_textures = nullptr;
+  GltfTextures* gltf_textures = nullptr;  // its textures are moved out
 };
 
 MeshFile import_with_assimp(const std::string& path, const AssimpOptions& options);

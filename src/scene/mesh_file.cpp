@@ -54,7 +54,7 @@ MeshFile read_mesh_file(const std::string& path) {
     file = read_ply(path, read_file(path));
   } else if (ext == ".gltf" || ext == ".glb") {
     const GltfData data = check_gltf(path);
-    const GltfTextures textures = read_gltf_textures(path, data);
+    GltfTextures textures = read_gltf_textures(path, data);
     AssimpOptions options;
     options.gltf = true;
     options.gltf_textures = &textures;

@@ -229,7 +229,7 @@ TEST(SceneTextures, GltfTextureErrors) {
   json lacks = good;
   lacks["meshes"][0]["primitives"][0]["attributes"].erase("TEXCOORD_1");
   test::error_of([&] { read_mesh_file(write_quad(dir, lacks, bin)); },
-                 {"material \"Quad\"", "normal texture reads TEXCOORD_1", "does not have"});
+                 {"quad.gltf: material \"Quad\": its normal texture reads TEXCOORD_1, which the mesh does not have"});
   json basisu = good;
   basisu["extensionsUsed"] = {"KHR_texture_basisu"};
   basisu["extensionsRequired"] = {"KHR_texture_basisu"};
