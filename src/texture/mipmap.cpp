@@ -6,6 +6,8 @@
 // with weights 0.4 0.4 0.2 | 0.2 0.4 0.4).
 #include <valgus/texture.h>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,8 +44,10 @@ TextureLevel next_mip_level(const TextureLevel& level, int channels) {
   const std::vector<Tap> tx = box_taps(level.width, next.width);
   const std::vector<Tap> ty = box_taps(level.height, next.height);
   // Rows filtered along x first, kept in double so that the two passes round once.
+  // Rows are independent in each pass: a 2048 x 2048 level is built on all
+  // threads (loading DamagedHelmet builds five chains).
   std::vector<double> rows(std::size_t(level.height) * next.width * channels);
-  for (int y = 0; y < level.height; ++y) {
+  tbb::parallel_for(0, level.height, [&](int y) {
     const float* src = level.texels.data() + std::size_t(y) * level.width * channels;
     for (int i = 0; i < next.width; ++i) {
       for (int c = 0; c < channels; ++c) {
@@ -52,9 +56,9 @@ TextureLevel next_mip_level(const TextureLevel& level, int channels) {
         rows[(std::size_t(y) * next.width + i) * channels + c] = sum;
       }
     }
-  }
+  });
   next.texels.resize(std::size_t(next.width) * next.height * channels);
-  for (int j = 0; j < next.height; ++j) {
+  tbb::parallel_for(0, next.height, [&](int j) {
     for (int i = 0; i < next.width; ++i) {
       for (int c = 0; c < channels; ++c) {
         double sum = 0;
@@ -64,7 +68,7 @@ TextureLevel next_mip_level(const TextureLevel& level, int channels) {
         next.texels[(std::size_t(j) * next.width + i) * channels + c] = static_cast<float>(sum);
       }
     }
-  }
+  });
   return next;
 }
 
