@@ -2,6 +2,7 @@
 // Mesh files read through assimp (glTF/glb, OBJ+MTL, STL and whatever else
 // assimp 5.2 knows), flattened into one MeshFile in the file's world space.
 #include "scene/gltf_check.h"
+#include "scene/gltf_textures.h"
 #include "scene/mesh_file.h"
 
 #include <string>
@@ -17,6 +18,10 @@ struct AssimpOptions {
   // formats assimp's default is recognised by its name.
   bool gltf = false;
   const GltfExtras* gltf_extras = nullptr;  // glTF: what assimp does not read
+  // glTF: the materials' texture references read from the file's JSON,
+  // indexed like assimp's materials (the file's order). Null for other
+  // formats, whose texture maps (MTL map_Kd, ...) come from assimp.
+  GltfTextures* gltf_textures = nullptr;  // its textures are moved out
 };
 
 MeshFile import_with_assimp(const std::string& path, const AssimpOptions& options);

@@ -80,7 +80,9 @@ Container open_container(const std::string& path, const std::string& bytes) {
   return c;
 }
 
-int base64_value(char ch) {
+}  // namespace
+
+static int base64_value(char ch) {
   if (ch >= 'A' && ch <= 'Z') return ch - 'A';
   if (ch >= 'a' && ch <= 'z') return ch - 'a' + 26;
   if (ch >= '0' && ch <= '9') return ch - '0' + 52;
@@ -124,6 +126,8 @@ std::string percent_decode(const std::string& uri) {
   return out;
 }
 
+namespace {
+
 std::size_t component_size(std::int64_t component_type) {
   switch (component_type) {
     case 5120: case 5121: return 1;  // (unsigned) byte
@@ -158,9 +162,7 @@ class Checker {
   }
 
  private:
-  struct View {
-    std::size_t buffer, offset, length, stride;
-  };
+  using View = GltfBufferView;
   struct MeshCost {
     std::size_t vertices = 0, triangles = 0;
   };
@@ -484,9 +486,11 @@ class Checker {
   const LoadOptions& options_;
   std::map<std::string, std::string> files_;  // external buffer files by path
   std::deque<std::string> decoded_;           // data: URIs (a deque keeps them in place)
-  std::vector<std::string_view> buffers_;
   std::vector<MeshCost> meshes_;
   long double estimate_ = 0;
+
+ public:
+  std::vector<std::string_view> buffers_;
   std::vector<View> views_;
   std::vector<Accessor> accessors_;
 };
@@ -530,12 +534,32 @@ GltfExtras read_extras(const json::Node& root) {
 
 }  // namespace
 
-GltfExtras check_gltf(const std::string& path, const LoadOptions& options) {
+// Extensions whose data we cannot decode: a file that requires them cannot be
+// drawn as its author meant.
+void check_required_extensions(const json::Node& root) {
+  const auto required = root.member("extensionsRequired");
+  if (!required) return;
+  for (const json::Node& e : required->elements()) {
+    const std::string name = e.string();
+    if (name == "KHR_texture_basisu") e.fail("KHR_texture_basisu (KTX2/Basis textures) is not supported");
+    if (name == "KHR_draco_mesh_compression") e.fail("KHR_draco_mesh_compression (Draco meshes) is not supported");
+  }
+}
+
+GltfData check_gltf(const std::string& path, const LoadOptions& options) {
   const Container container = open_container(path, read_file(path, options));
-  const json::Json doc = json::parse(container.json, path);
-  const json::Node root(doc, "", path);
-  Checker(path, container, root, options).run();
-  return read_extras(root);
+  GltfData data;
+  data.doc = json::parse(container.json, path);
+  const json::Node root(data.doc, "", path);
+  check_required_extensions(root);
+  Checker checker(path, container, root, options);
+  checker.run();
+  // The checker's views point into its files and the container, which end
+  // here: the texture reader gets its own copies.
+  data.buffers.assign(checker.buffers_.begin(), checker.buffers_.end());
+  data.views = std::move(checker.views_);
+  data.extras = read_extras(root);
+  return data;
 }
 
 }  // namespace valgus

@@ -3,8 +3,12 @@
 // assimp 5.2 does not check: it reads past buffer views when accessors
 // overrun them, silently drops triangles whose indices are out of range, and
 // can hang on a GLB whose chunk lengths exceed the file.
+#include "scene/json_node.h"
+
 #include <valgus/scene_io.h>
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +22,19 @@ struct GltfExtras {
   std::vector<float> light_range;
 };
 
+struct GltfBufferView {
+  std::size_t buffer, offset, length, stride;
+};
+
+// What check_gltf read and checked, for the readers of what assimp does not
+// give us (images and material texture references, gltf_textures.h).
+struct GltfData {
+  json::Json doc;
+  std::vector<std::string> buffers;
+  std::vector<GltfBufferView> views;
+  GltfExtras extras;
+};
+
 // Throws valgus::Error "path: what" (with the JSON key, or line:column for
 // malformed JSON) when the GLB container is broken, a buffer is shorter than
 // its byteLength, a buffer view or accessor reaches past its buffer, a
@@ -25,7 +42,15 @@ struct GltfExtras {
 // Also: a uri leaving the model's folder (file_access.h), a node graph with a
 // cycle, deeper than 256 levels or copying more than 10^6 nodes, and files
 // whose loading would need more than options.memory_limit().
-// Also throws for a negative emissiveStrength or a light range that is not > 0.
-GltfExtras check_gltf(const std::string& path, const LoadOptions& options);
+// Also throws for a negative emissiveStrength or a light range that is not > 0;
+// KHR_texture_basisu and KHR_draco_mesh_compression in extensionsRequired
+// are named as unsupported.
+GltfData check_gltf(const std::string& path, const LoadOptions& options);
+
+// The payload of a base64 data: URI (the text after the comma); nullopt
+// for a character outside the base64 alphabet.
+std::optional<std::string> decode_base64(const std::string& text);
+// A relative URI's %XX escapes decoded, as glTF URIs are written.
+std::string percent_decode(const std::string& uri);
 
 }  // namespace valgus
