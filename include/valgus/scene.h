@@ -103,6 +103,10 @@ struct Material {
   glm::vec3 mirror{0, 0, 0};
   float transmission = 0;  // [0, 1]
   float ior = 1.5f;        // > 0; also the exact dielectric Fresnel of the microfacet models
+  // Texture maps (indices into Scene::textures): glTF's five, MTL's map_Kd,
+  // map_Ks, map_Ke, norm/map_Bump. Read only by Phong-mode pixels
+  // (docs/shading.md, "Textures in the pipeline").
+  MaterialTextures textures;
 };
 
 struct Object {

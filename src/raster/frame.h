@@ -21,6 +21,11 @@ struct MaterialFrame {
   shading::SurfaceTerms terms;
   ReflectionModel model;
   bool double_sided;
+  // With any texture map, Phong-mode pixels of this material are shaded one
+  // by one by textured_pixel.h (decided per batch, never per pixel).
+  const Material* material = nullptr;
+  bool textured = false;
+  glm::vec3 ambient_term{0};  // k_a A, the part of terms.base that occlusion scales
 };
 
 struct ObjectFrame {
@@ -41,6 +46,7 @@ struct Frame {
   std::vector<shading::PreparedLight> lights;
   const shading::LightVisibility* shadows = nullptr;  // null: every light reaches every point
   std::vector<MaterialFrame> materials;
+  const std::vector<Texture>* textures = nullptr;
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;
 
@@ -52,6 +58,12 @@ struct Frame {
   std::vector<glm::vec3> world_normal;    // Phong
   std::vector<glm::vec3> color_front;     // Gouraud: lit with n
   std::vector<glm::vec3> color_back;      // Gouraud on double-sided materials: lit with -n
+  // Phong with a textured material: the mesh's UV sets ((0, 0) where it has
+  // none), world-space tangents (w = handedness, times the sign of det M)
+  // and vertex colours (white where it has none).
+  std::vector<glm::vec2> uv0, uv1;
+  std::vector<glm::vec4> world_tangent;
+  std::vector<glm::vec4> vertex_color;
 };
 
 }  // namespace valgus::raster

@@ -8,6 +8,7 @@
 
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
+#include "raster/textured_pixel.h"
 #include "shading/batch.h"
 
 #include <algorithm>
@@ -157,6 +158,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
   light_flat_entries(frame, buf);
   PhongPoints& phong = buf.phong;
   phong.count = 0;
+  bool textured = false;  // of phong.material, decided when the batch's material changes
   for (int y = rect.y0; y < rect.y1; ++y) {
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
     for (int x = rect.x0; x < rect.x1; ++x) {
@@ -177,9 +179,19 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       if (entry.material != phong.material) {
         flush(frame, phong, rect, out);
         phong.material = entry.material;
+        textured = frame.materials[entry.material].textured;
       }
       const glm::vec3 p = interpolate(frame.world_position, entry.vertex, b);
       glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));
+      if (textured) {
+        // The next pixel centres along x and y on the same planes: exact
+        // per-pixel derivatives of the perspective-correct UV.
+        const int dx = x - rect.x0, dy = y - rect.y0;
+        out.put(x, y, shade_textured_pixel(frame, frame.materials[entry.material], entry.vertex, b,
+                                           barycentrics(entry, dx + 1, dy), barycentrics(entry, dx, dy + 1), p, n,
+                                           entry.back_face));
+        continue;
+      }
       if (entry.back_face) n = -n;
       const int i = phong.count++;
       phong.set(i, p, n);

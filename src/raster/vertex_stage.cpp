@@ -8,6 +8,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include <algorithm>
+
 namespace valgus::raster {
 
 void prepare_frame(const Scene& scene, Frame& frame) {
@@ -18,8 +20,15 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   frame.background = scene.background;
   frame.lights = shading::prepare(scene.lights);
   frame.materials.clear();
-  for (const Material& m : scene.materials)
-    frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided});
+  frame.textures = &scene.textures;
+  bool textured = false;
+  for (const Material& m : scene.materials) {
+    const bool maps = std::any_of(m.textures.slots.begin(), m.textures.slots.end(),
+                                  [](const TextureRef& r) { return r.present(); });
+    textured |= maps;
+    frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided, &m, maps,
+                               m.ambient * scene.ambient});
+  }
   if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
                                                           ReflectionModel::phong, false});
   frame.objects.clear();
@@ -46,6 +55,11 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   size(frame.world_normal, phong);
   size(frame.color_front, gouraud);
   size(frame.color_back, gouraud && double_sided);
+  const std::size_t textured_vertices = phong && textured ? vertices : 0;
+  frame.uv0.resize(textured_vertices);
+  frame.uv1.resize(textured_vertices);
+  frame.world_tangent.resize(textured_vertices);
+  frame.vertex_color.resize(textured_vertices);
 }
 
 namespace {
@@ -75,6 +89,23 @@ std::uint32_t run_end(const std::vector<std::uint32_t>& vertex_material, std::ui
   return end;
 }
 
+// What textured Phong pixels interpolate, per vertex. Tangents turn with
+// the model matrix (they lie in the surface, unlike normals); a mirroring
+// transform flips the bitangent, so w takes det M's sign.
+void copy_texture_attributes(Frame& frame, const ObjectFrame& o, std::uint32_t first, std::uint32_t last) {
+  const Mesh& mesh = *o.mesh;
+  const glm::mat3 linear(o.model);
+  const float handedness = glm::determinant(linear) < 0 ? -1.0f : 1.0f;
+  for (std::uint32_t i = first; i < last; ++i) {
+    const std::uint32_t v = o.vertex_base + i;
+    frame.uv0[v] = i < mesh.uv0.size() ? mesh.uv0[i] : glm::vec2(0);
+    frame.uv1[v] = i < mesh.uv1.size() ? mesh.uv1[i] : glm::vec2(0);
+    const glm::vec4 t = i < mesh.tangents.size() ? mesh.tangents[i] : glm::vec4(1, 0, 0, 1);
+    frame.world_tangent[v] = glm::vec4(linear * glm::vec3(t), t.w * handedness);
+    frame.vertex_color[v] = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1);
+  }
+}
+
 }  // namespace
 
 void process_vertices(Frame& frame, const ObjectFrame& o, std::uint32_t first, std::uint32_t last,
@@ -102,6 +133,7 @@ void process_vertices(Frame& frame, const ObjectFrame& o, std::uint32_t first, s
     }
     start = end;
   }
+  if (o.shading == ShadingMode::phong && !frame.uv0.empty()) copy_texture_attributes(frame, o, first, last);
 }
 
 }  // namespace valgus::raster

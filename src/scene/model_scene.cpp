@@ -59,6 +59,8 @@ Scene load_model_scene(const std::string& path, const LoadOptions& options) {
   scene.height = 600;
   scene.camera = frame_bounds(file.mesh.positions);
   scene.materials = file.materials;
+  const std::vector<MaterialTextures> refs = join_file_textures(scene, file);
+  for (std::size_t m = 0; m < refs.size(); ++m) scene.materials[m].textures = refs[m];
   scene.lights = file.lights;
   const std::string ext = std::filesystem::path(path).extension().string();
   const bool gltf = ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";

@@ -173,6 +173,9 @@ class ObjectParser {
       if (!file.first_material) {
         file.first_material = static_cast<std::uint32_t>(scene_.materials.size());
         scene_.materials.insert(scene_.materials.end(), file.data.materials.begin(), file.data.materials.end());
+        // The file's textures join the scene; its materials point at them.
+        const std::vector<MaterialTextures> refs = join_file_textures(scene_, file.data);
+        for (std::size_t m = 0; m < refs.size(); ++m) scene_.materials[*file.first_material + m].textures = refs[m];
       }
       placement.first = *file.first_material;
       const auto& tm = file.data.mesh.triangle_material;
