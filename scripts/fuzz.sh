@@ -4,7 +4,8 @@
 # corpus: seeds from examples/, tests/data/ and fuzz/seeds/, plus what
 # earlier runs found (kept in build-asan/fuzz-corpus). Fails on any crash,
 # sanitizer report, input slower than 1 s or bigger than 1 GiB of memory.
-# Usage: scripts/fuzz.sh [target ...]   (default: all)
+# FUZZ_RUNS=N stops each target after N executions instead (FUZZ_SECONDS
+# stays a bound). Usage: scripts/fuzz.sh [target ...]   (default: all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-env.sh
@@ -38,10 +39,12 @@ for t in "${TARGETS[@]}"; do
   corpus="$BUILD/fuzz-corpus/$t"
   mkdir -p "$corpus" "$BUILD/fuzz-artifacts"
   for s in $(seeds_of "$t"); do cp -n "$s" "$corpus/seed-$(basename "$s")"; done
+  runs=()
+  [ -n "${FUZZ_RUNS:-}" ] && runs=(-runs="$FUZZ_RUNS")
   dict=()
   [ -f "fuzz/dict/$t.dict" ] && dict=(-dict="fuzz/dict/$t.dict")
   log="$BUILD/fuzz-$t.log"
-  if ! nice -n "${FUZZ_NICE:-10}" "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" -max_total_time="$SECONDS_EACH" \
+  if ! nice -n "${FUZZ_NICE:-10}" "$BUILD/fuzz/fuzz_$t" "$corpus" "${dict[@]}" "${runs[@]}" -max_total_time="$SECONDS_EACH" \
       -timeout=1 -rss_limit_mb=1024 -malloc_limit_mb=1024 -print_final_stats=1 -close_fd_mask=1 \
       -artifact_prefix="$BUILD/fuzz-artifacts/$t-" > "$log" 2>&1; then
     echo "fuzz_$t FAILED (log: $log):"
