@@ -5,7 +5,8 @@
 # earlier runs found (kept in build-asan/fuzz-corpus). Fails on any crash,
 # sanitizer report, input slower than 1 s or bigger than 1 GiB of memory.
 # FUZZ_RUNS=N stops each target after N executions instead (FUZZ_SECONDS
-# stays a bound). Usage: scripts/fuzz.sh [target ...]   (default: all)
+# stays a bound); FUZZ_MAX_LEN caps the input size (default: libFuzzer's,
+# the largest seed). Usage: scripts/fuzz.sh [target ...]   (default: all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitizer-env.sh
@@ -41,6 +42,7 @@ for t in "${TARGETS[@]}"; do
   for s in $(seeds_of "$t"); do cp -n "$s" "$corpus/seed-$(basename "$s")"; done
   runs=()
   [ -n "${FUZZ_RUNS:-}" ] && runs=(-runs="$FUZZ_RUNS")
+  [ -n "${FUZZ_MAX_LEN:-}" ] && runs+=(-max_len="$FUZZ_MAX_LEN")
   dict=()
   [ -f "fuzz/dict/$t.dict" ] && dict=(-dict="fuzz/dict/$t.dict")
   log="$BUILD/fuzz-$t.log"

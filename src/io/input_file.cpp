@@ -16,6 +16,10 @@ namespace {
 // Closes the descriptor on every path out, errors included.
 struct Descriptor {
   int fd;
+  explicit Descriptor(int f) : fd(f) {}
+  Descriptor(Descriptor&& other) noexcept : fd(other.fd) { other.fd = -1; }
+  Descriptor(const Descriptor&) = delete;
+  Descriptor& operator=(const Descriptor&) = delete;
   ~Descriptor() {
     if (fd >= 0) close(fd);
   }
@@ -23,35 +27,30 @@ struct Descriptor {
 
 std::string reason() { return std::strerror(errno); }
 
-void check_status(const std::string& path, const struct stat& st) {
+// Opens without blocking (a FIFO would wait for a writer) and checks, with
+// fstat on the opened descriptor, that the file checked is the file read.
+Descriptor open_regular(const std::string& path, struct stat& st) {
+  Descriptor file{open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (file.fd < 0) {
+    if (errno == ENOENT || errno == ENOTDIR) throw Error(path + ": no such file");
+    throw Error(path + ": cannot be read: " + reason());
+  }
+  if (fstat(file.fd, &st) != 0) throw Error(path + ": cannot be read: " + reason());
   if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory, not a file");
   if (!S_ISREG(st.st_mode)) throw Error(path + ": is not a regular file");
+  return file;
 }
 
 }  // namespace
 
 void check_regular_file(const std::string& path) {
-  // Opening (not only stat) also finds missing read permission.
-  Descriptor file{open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
-  if (file.fd < 0) {
-    if (errno == ENOENT || errno == ENOTDIR) throw Error(path + ": no such file");
-    throw Error(path + ": cannot be read: " + reason());
-  }
   struct stat st {};
-  if (fstat(file.fd, &st) != 0) throw Error(path + ": cannot be read: " + reason());
-  check_status(path, st);
+  open_regular(path, st);  // opening (not only stat) also finds missing read permission
 }
 
 std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& limit) {
-  Descriptor file{open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
-  if (file.fd < 0) {
-    if (errno == ENOENT || errno == ENOTDIR) throw Error(path + ": no such file");
-    throw Error(path + ": cannot be read: " + reason());
-  }
-  // fstat on the opened descriptor: the file checked is the file read.
   struct stat st {};
-  if (fstat(file.fd, &st) != 0) throw Error(path + ": cannot be read: " + reason());
-  check_status(path, st);
+  const Descriptor file = open_regular(path, st);
   const auto size = static_cast<std::uint64_t>(st.st_size);
   if (size > max_bytes) {
     throw Error(path + ": is " + format_bytes(size) + ", more than " +
