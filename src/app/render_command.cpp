@@ -5,10 +5,11 @@
 // (inclusive), one numbered file each (-o out_%04d.png).
 // --renderer ray traces the same scene (docs/design.md, "Ray tracing").
 #include "app/commands.h"
-#include "app/render_timeout.h"
-#include "io/input_file.h"
 #include "app/frame_range.h"
 #include "app/progress_bar.h"
+#include "app/render_timeout.h"
+#include "io/input_file.h"
+#include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -75,17 +76,37 @@ double peak_rss_mb() {
 
 // Renders args.repeat frames into `image` and writes the last one; returns
 // each frame's time in ms.
-template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
-                                  RenderStats& stats, RenderTimeout& timeout) {
-  Renderer renderer({args.threads});
+// The rasterizer's shadows come from Embree occlusion rays: built here, once
+// per scene, handed to the Renderer through RenderOptions (raster/ never
+// includes trace/).
+std::unique_ptr<trace::EmbreeVisibility> raster_shadows(const RenderArgs& args, const Scene& scene) {
+  bool any = args.shadows;
+  for (const Light& l : scene.lights) any |= l.shadows;
+  if (!any) return nullptr;
+  auto shadows = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
+  shadows->update(scene);
+  return shadows;
+}
+
+// Each of `repeat` calls of frame() timed, in ms.
+template <typename Frame>
+std::vector<double> timed_frames(int repeat, Frame&& frame) {
   std::vector<double> ms;
-  for (int i = 0; i < args.repeat; ++i) {
+  for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    renderer.render(scene, image, &stats);
+    frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  return ms;
+}
+
+template <typename Target>
+std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
+                                  RenderStats& stats, RenderTimeout& timeout) {
+  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+  Renderer renderer({args.threads, shadows.get()});
+  const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
   timeout.start_writing();
   if constexpr (std::is_same_v<Target, Image>)
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
@@ -96,15 +117,12 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
 
 std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
                                  TraceStats& stats, RenderTimeout& timeout) {
-  ProgressBar bar(!args.quiet);
-  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
   Image image;
   std::vector<double> ms;
-  for (int i = 0; i < args.repeat; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    tracer.render(scene, image, &stats);
-    const auto end = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  {
+    ProgressBar bar(!args.quiet);  // cleared before anything else is printed
+    RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+    ms = timed_frames(args.repeat, [&] { tracer.render(scene, image, &stats); });
   }
   timeout.start_writing();
   write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
@@ -124,7 +142,9 @@ void run(const RenderArgs& args) {
     if (args.width) scene.width = args.width;
     if (args.height) scene.height = args.height;
     check_image_memory(pattern, scene, image_format(pattern) == ImageFormat::exr, options);
-    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    // The camera moves, the geometry does not: one Embree scene serves every frame's shadows.
+    const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half);
     return;
   }
   const std::string output = args.output.empty() ? stem + ".png" : args.output;
@@ -203,7 +223,8 @@ void add_render_command(CLI::App& app) {
                   "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
       ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
-      ->check(CLI::IsMember({"raster", "ray"}));
+      ->check(CLI::IsMember({"raster", "ray"}))
+      ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
   cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
   cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));
