@@ -10,7 +10,7 @@ function(valgus_fuzz_target name source)
   target_link_libraries(fuzz_${name} PRIVATE valgus)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
-foreach(name scene_json ply spectrum_csv color_convert)
+foreach(name scene_json ply spectrum_csv color_convert texture)
   valgus_fuzz_target(${name} ${name}_fuzz.cpp)
 endforeach()
 # The mesh loaders that go through a file: one source, one target per extension.

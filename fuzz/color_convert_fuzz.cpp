@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<std::string> spaces = valgus::color_space_names();
   const std::string from = spaces[data[0] % spaces.size()], to = spaces[data[1] % spaces.size()];
   const char* const mappings[] = {"none", "clip", "desaturate"};
-  const valgus::GamutMapping mapping = valgus::gamut_mapping_by_name(mappings[data[2] % 3]);
+  valgus::ConvertOptions options;
+  options.mapping = valgus::gamut_mapping_by_name(mappings[data[2] % 3]);
   std::istringstream in(std::string(reinterpret_cast<const char*>(data) + 3, size - 3));
   try {
     while (const auto line = valgus::read_line(in, 4096, "stdin")) {
@@ -29,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!valgus::parse_number(field, v[n]) || !std::isfinite(v[n])) break;
         ++n;
       }
-      if (n == 3) valgus::convert_color(v, from, to, mapping);
+      if (n == 3) valgus::convert_color(v, from, to, options);
     }
   } catch (const valgus::Error&) {
   }

@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 source scripts/sanitizer-env.sh
 BUILD="${BUILD_ASAN:-build-asan}"
 SECONDS_EACH="${FUZZ_SECONDS:-60}"
-ALL=(scene_json ply obj stl gltf spectrum_csv color_convert)
+ALL=(scene_json ply obj stl gltf spectrum_csv color_convert texture)
 TARGETS=("$@")
 [ $# -eq 0 ] && TARGETS=("${ALL[@]}")
 
@@ -29,7 +29,7 @@ seeds_of() {
     stl) ls tests/data/cli/square.stl ;;
     gltf) ls tests/data/cli/square.glb tests/data/gltf/Box/Box.gltf ;;
     spectrum_csv) ls data/spectra/cie_illuminant_A_1nm.csv data/spectra/cie_daylight_components_S0_S1_S2_5nm.csv ;;
-    color_convert) ;;
+    color_convert | texture) ;;
   esac
   ls fuzz/seeds/"$1"/* 2> /dev/null || true
 }
