@@ -14,6 +14,7 @@
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
 #include <valgus/render.h>
+#include <valgus/tonemap.h>
 #include <valgus/scene_io.h>
 #include <valgus/trace.h>
 
@@ -51,7 +52,16 @@ struct RenderArgs {
   int spp = 1;
   int max_depth = 8;
   bool quiet = false;
+  double exposure = 0;  // EV
+  std::string tonemap = "none";
+  // Exposure or a tone map: the frame goes through linear floats first.
+  bool hdr() const { return exposure != 0 || tonemap != "none"; }
 };
+
+// --exposure and --tonemap, on the linear image just before it is written.
+void display(const RenderArgs& args, Image& image) {
+  if (args.hdr()) tonemap_image(image, tonemap_by_name(args.tonemap), float(args.exposure));
+}
 
 // Bytes per pixel the output holds at once: linear float RGB and the
 // writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
@@ -108,10 +118,12 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
   Renderer renderer({args.threads, shadows.get()});
   const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
   timeout.start_writing();
-  if constexpr (std::is_same_v<Target, Image>)
+  if constexpr (std::is_same_v<Target, Image>) {
+    display(args, image);
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  else
+  } else {
     write_image(output, image);
+  }
   return ms;
 }
 
@@ -125,6 +137,7 @@ std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, con
     ms = timed_frames(args.repeat, [&] { tracer.render(scene, image, &stats); });
   }
   timeout.start_writing();
+  display(args, image);
   write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   return ms;
 }
@@ -150,7 +163,7 @@ void run(const RenderArgs& args) {
   const std::string output = args.output.empty() ? stem + ".png" : args.output;
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
-  const bool linear = image_format(output) == ImageFormat::exr;
+  const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
   RenderTimeout timeout(args.timeout_s);
   Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
   if (args.width) scene.width = args.width;
@@ -225,6 +238,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
       ->check(CLI::IsMember({"raster", "ray"}))
       ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
+  cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")
+      ->check(CLI::Range(-64.0, 64.0))->excludes("--frames");
+  cmd->add_option("--tonemap", args->tonemap, "none (default: exact), aces, agx or khronos-neutral (docs/shading.md)")
+      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}))->excludes("--frames");
   cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
   cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));
