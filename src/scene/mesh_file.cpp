@@ -6,6 +6,7 @@
 #include "scene/assimp_import.h"
 #include "scene/file_access.h"
 #include "scene/gltf_check.h"
+#include "scene/gltf_textures.h"
 #include "scene/limits.h"
 #include "scene/assimp_check.h"
 #include "scene/ply_reader.h"
@@ -66,10 +67,12 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
   if (ext == ".ply") {
     file = read_ply(path, read_file(path, options), options.memory_limit());
   } else if (ext == ".gltf" || ext == ".glb") {
-    const GltfExtras extras = check_gltf(path, options);
+    const GltfData data = check_gltf(path, options);
+    GltfTextures textures = read_gltf_textures(path, data);
     AssimpOptions assimp;
     assimp.gltf = true;
-    assimp.gltf_extras = &extras;
+    assimp.gltf_extras = &data.extras;
+    assimp.gltf_textures = &textures;
     file = import_with_assimp(path, assimp);
   } else {
     check_assimp_input(path, ext, options);
