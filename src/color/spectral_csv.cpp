@@ -4,11 +4,13 @@
 #include <valgus/color/spectral_csv.h>
 #include <valgus/error.h>
 
+#include "io/input_file.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <istream>
+#include <sstream>
 
 namespace valgus {
 
@@ -116,18 +118,35 @@ SpectralTable parse_spectral_csv(std::istream& in, const std::string& source,
   return table;
 }
 
+// Far more than any measured table (1 nm steps over 300-2500 nm with a few
+// columns is under 1 MiB): a bigger "spectrum" is not one.
+constexpr std::uint64_t kMaxCsvBytes = 64ull << 20;
+
 SpectralTable load_spectral_csv(const std::string& path, const SpectralCsvOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
+  // A regular file of bounded size only: a FIFO would block, /dev/zero never ends.
+  std::istringstream in(read_regular_file(path, kMaxCsvBytes));
   return parse_spectral_csv(in, path, options);
 }
 
-Spectrum load_spectrum_csv(const std::string& path, const SpectralCsvOptions& options) {
+Spectrum load_spectrum_csv(const std::string& path, const std::string& column,
+                           const SpectralCsvOptions& options) {
   const SpectralTable table = load_spectral_csv(path, options);
-  if (table.columns.size() != 1)
-    throw Error(path + ": expected 2 columns (wavelength in nm, value), found " +
-                std::to_string(table.columns.size() + 1));
-  return table.spectrum(0, recommended_interpolation(table.wavelengths));
+  const Interpolation interpolation = recommended_interpolation(table.wavelengths);
+  std::string names;
+  for (std::size_t i = 0; i < table.columns.size(); ++i)
+    names += (i ? ", " : "") + std::to_string(i + 2) + " '" + table.columns[i] + "'";
+  if (column.empty()) {
+    if (table.columns.size() != 1)
+      throw Error(path + ": holds " + std::to_string(table.columns.size()) +
+                  " spectra; choose one with --column NAME or N (" + names + ")");
+    return table.spectrum(0, interpolation);
+  }
+  for (std::size_t i = 0; i < table.columns.size(); ++i)
+    if (table.columns[i] == column) return table.spectrum(i, interpolation);
+  double n;
+  if (parse_number(column, n) && n == std::floor(n) && n >= 2 && n < table.columns.size() + 2)
+    return table.spectrum(static_cast<std::size_t>(n) - 2, interpolation);
+  throw Error(path + ": no column '" + column + "' (columns: " + names + ")");
 }
 
 }  // namespace valgus

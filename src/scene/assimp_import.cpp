@@ -1,6 +1,7 @@
 #include "scene/assimp_import.h"
 
 #include "geometry/weld.h"
+#include "scene/file_access.h"
 #include "scene/spot_cone.h"
 #include "scene/texture_files.h"
 
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 
 namespace valgus {
@@ -272,8 +272,9 @@ class Flattener {
       sampler.wrap_t = mode[1] == aiTextureMapMode_Clamp ? TextureWrap::clamp_to_edge : TextureWrap::repeat;
       std::string relative = file.C_Str();
       std::replace(relative.begin(), relative.end(), '\\', '/');  // files written on Windows
-      const std::string full = (std::filesystem::path(path_).parent_path() / relative).string();
       const std::string where = path_ + ": material \"" + name + "\": " + map.key + ": ";
+      const LoadOptions defaults;
+      const std::string full = resolve_reference(path_, relative, where + relative, options_.load ? *options_.load : defaults);
       out[map.slot].index = mtl_textures_.index(full, map.encoding,
                                                 [&] { return load_texture(full, nullptr, map.encoding, sampler, where); });
     }

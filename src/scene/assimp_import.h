@@ -20,6 +20,8 @@ struct AssimpOptions {
   // indexed like assimp's materials (the file's order). Null for other
   // formats, whose texture maps (MTL map_Kd, ...) come from assimp.
   GltfTextures* gltf_textures = nullptr;  // its textures are moved out
+  // Where texture files may be read from (MTL maps), and how much memory.
+  const LoadOptions* load = nullptr;
 };
 
 MeshFile import_with_assimp(const std::string& path, const AssimpOptions& options);

@@ -4,16 +4,14 @@
 // sRGB, the others linear data.
 #include "scene/gltf_textures.h"
 
+#include "scene/file_access.h"
 #include "scene/texture_files.h"
 
 #include <valgus/error.h>
 
-#include <filesystem>
 
 namespace valgus {
 namespace {
-
-namespace fs = std::filesystem;
 
 TextureWrap wrap_of(const json::Node& n) {
   switch (n.integer()) {
@@ -26,7 +24,8 @@ TextureWrap wrap_of(const json::Node& n) {
 
 class Reader {
  public:
-  Reader(const std::string& path, const GltfData& data) : path_(path), data_(data), root_(data.doc, "", path) {}
+  Reader(const std::string& path, const GltfData& data, const LoadOptions& options)
+      : path_(path), data_(data), options_(options), root_(data.doc, "", path) {}
 
   GltfTextures run() {
     GltfTextures out;
@@ -149,26 +148,29 @@ class Reader {
         if (!bytes) uri->fail("invalid base64 data");
         return load_texture(image.path() + " (data URI)", &*bytes, encoding, s, where);
       }
-      const fs::path file = fs::path(path_).parent_path() / percent_decode(u);
-      return load_texture(file.string(), nullptr, encoding, s, where);
+      // check_gltf has checked the reference already (file_access.h's policy).
+      const std::string file = resolve_reference(path_, percent_decode(u), path_ + ": " + uri->path(), options_, u);
+      return load_texture(file, nullptr, encoding, s, where);
     }
     const auto view_index = image.member("bufferView");
     if (!view_index) image.fail("has neither uri nor bufferView");
     const std::int64_t v = view_index->integer();
-    if (v < 0 || static_cast<std::size_t>(v) >= data_.views.size()) view_index->fail("no bufferViews[" + std::to_string(v) + "]");
-    const GltfBufferView& view = data_.views[static_cast<std::size_t>(v)];
-    const std::string bytes = data_.buffers[view.buffer].substr(view.offset, view.length);
-    return load_texture(image.path() + " (bufferViews[" + std::to_string(v) + "])", &bytes, encoding, s, where);
+    const auto bytes = data_.image_views.find(static_cast<std::size_t>(v));
+    if (v < 0 || bytes == data_.image_views.end()) view_index->fail("no bufferViews[" + std::to_string(v) + "]");
+    return load_texture(image.path() + " (bufferViews[" + std::to_string(v) + "])", &bytes->second, encoding, s, where);
   }
 
   const std::string& path_;
   const GltfData& data_;
+  const LoadOptions& options_;
   const json::Node root_;
   TextureTable table_;
 };
 
 }  // namespace
 
-GltfTextures read_gltf_textures(const std::string& path, const GltfData& data) { return Reader(path, data).run(); }
+GltfTextures read_gltf_textures(const std::string& path, const GltfData& data, const LoadOptions& options) {
+  return Reader(path, data, options).run();
+}
 
 }  // namespace valgus

@@ -19,6 +19,6 @@ struct GltfTextures {
 // Throws valgus::Error "path: materials[i].normalTexture...: what" for bad
 // references, texCoord sets other than 0 and 1, unknown sampler codes, and
 // images that are missing, corrupt, too large or not PNG/JPEG.
-GltfTextures read_gltf_textures(const std::string& path, const GltfData& data);
+GltfTextures read_gltf_textures(const std::string& path, const GltfData& data, const LoadOptions& options);
 
 }  // namespace valgus

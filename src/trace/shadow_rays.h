@@ -8,6 +8,7 @@
 // (the disc of radius tan(angle / 2) across l); the visible fraction scales
 // the light, whose direction l and f_att stay those of its centre.
 #include "shading/light.h"
+#include "shading/visibility.h"
 #include "trace/embree_scene.h"
 #include "trace/sampling.h"
 
@@ -27,6 +28,12 @@ struct ShadowLight {
 
 std::vector<ShadowLight> shadow_lights(const std::vector<Light>& lights, bool all_shadows);
 
+// An occlusion ray: org + t dir, t in (0, tfar).
+struct ShadowSegment {
+  glm::vec3 org, dir;
+  float tfar;
+};
+
 class ShadowRays {
  public:
   ShadowRays(const EmbreeScene& scene, std::span<const shading::PreparedLight> lights, std::span<const ShadowLight> shadow,
@@ -36,6 +43,20 @@ class ShadowRays {
   // The fraction of light i seen from p (geometric normal ng) along in.l.
   float visibility(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng,
                    SampleKey key, std::uint64_t& rays) const;
+
+  // The visibility of every light at every point of a batch (the
+  // rasterizer's query, shading/visibility.h, and the ray tracer's camera
+  // hits): hard shadows as one coherent Embree stream per light, in
+  // `stream`'s storage; soft ones point by point. `sample`: the pixel
+  // sample the batch belongs to (seeds soft shadows with the key).
+  void batch(const shading::ShadowBatch& b, std::uint32_t sample, std::vector<RTCRay>& stream,
+             std::uint64_t& rays) const;
+
+  bool casts(std::size_t i) const { return shadow_[i].casts; }
+  // Whether light i is sampled over its area (else one ray, `centre`).
+  bool soft(std::size_t i) const;
+  // The one ray of a hard shadow: towards the light's centre.
+  ShadowSegment centre(std::size_t i, const shading::Incidence& in, const glm::vec3& p, const glm::vec3& ng) const;
 
  private:
   const EmbreeScene& scene_;
