@@ -5,6 +5,7 @@
 #include "app/color_subcommands.h"
 #include "app/color_input.h"
 #include "app/commands.h"
+#include "io/input_file.h"
 
 #include <valgus/color/color_text.h>
 #include <valgus/color/illuminant.h>
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,11 +84,18 @@ void run_convert(const ConvertArgs& args) {
     for (const std::string& v : args.values) joined += (joined.empty() ? "" : " ") + v;
     emit(read_input(joined, "input", args.input));
   } else {
-    std::string line;
-    for (int line_no = 1; std::getline(std::cin, line); ++line_no) {
-      const std::string content = trim(line);
+    // Lines are bounded (stdin may be /dev/zero, with no line ends), and so
+    // is the number of results --json holds before printing.
+    constexpr std::size_t kMaxLine = 4096, kMaxJsonResults = 1'000'000;
+    for (int line_no = 1;; ++line_no) {
+      const std::string where = "stdin line " + std::to_string(line_no);
+      const std::optional<std::string> line = read_line(std::cin, kMaxLine, where);
+      if (!line) break;
+      if (args.json && results.size() == kMaxJsonResults)
+        throw Error(where + ": --json holds at most " + std::to_string(kMaxJsonResults) + " results");
+      const std::string content = trim(*line);
       if (content.empty() || (content[0] == '#' && !is_hex_code(content))) continue;  // comments
-      emit(read_input(content, "stdin line " + std::to_string(line_no), args.input));
+      emit(read_input(content, where, args.input));
     }
   }
   if (args.json) {
@@ -191,8 +200,13 @@ SpectrumColor measure(const SpectrumArgs& args) {
   const Observer& observer = observer_by_name(args.observer);
   const GamutMapping mapping = gamut_mapping_by_name(args.gamut);
   const Spectrum sample = read_sample(args);
-  if (args.emissive) return emitter_color(sample, observer, mapping, args.k);
-  return reflectance_color(sample, illuminant_by_name(args.illuminant), observer, mapping);
+  const Spectrum illuminant = args.emissive ? Spectrum() : illuminant_by_name(args.illuminant);
+  try {
+    if (args.emissive) return emitter_color(sample, observer, mapping, args.k);
+    return reflectance_color(sample, illuminant, observer, mapping);
+  } catch (const Error& e) {
+    throw Error(args.file + ": " + e.what());  // the colour maths does not know the file
+  }
 }
 
 void run_spectrum(const SpectrumArgs& args) {

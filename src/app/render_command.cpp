@@ -1,17 +1,31 @@
 // `valgus render INPUT [-o OUT]`: a JSON scene file or a mesh file to an
 // image. With --repeat N the scene is loaded once and rendered N times, each
 // frame running the whole pipeline; --stats-json times the frames only.
+// With --frames A:B the scene's animated camera is rendered at frames A to B
+// (inclusive), one numbered file each (-o out_%04d.png).
+// --renderer ray traces the same scene (docs/design.md, "Ray tracing").
 #include "app/commands.h"
+#include "app/frame_range.h"
+#include "app/progress_bar.h"
+#include "app/render_timeout.h"
+#include "io/input_file.h"
 
+#include <valgus/camera_path.h>
 #include <valgus/error.h>
 #include <valgus/render.h>
 #include <valgus/scene_io.h>
+#include <valgus/trace.h>
 
 #include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iostream>
+#include <sstream>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -31,7 +45,124 @@ struct RenderArgs {
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
+  std::string frames;  // "A:B", empty for a still
+  std::string renderer = "raster";
+  bool shadows = false;
+  int shadow_samples = 16;
+  int spp = 1;
+  int max_depth = 8;
+  bool quiet = false;
+  double timeout_s = 0;
+  std::uint64_t max_memory = 0;
+  bool allow_outside_paths = false;
+  // First use (docs/scene-format.md, "Model files"): normals, view, output.
+  double crease_deg = LoadOptions::kDefaultCreaseDeg;
+  int camera = -1;
+  std::string orbit, eye, target, up;
+  float fov = 0;
+  std::string format;  // for -o -
 };
+
+// "X,Y,Z" (or "AZ,EL" for n = 2) as numbers; misuse of `option` otherwise.
+std::vector<float> parse_numbers(const std::string& text, std::size_t n, const std::string& option) {
+  std::vector<float> v;
+  std::string field;
+  std::stringstream in(text);
+  while (std::getline(in, field, ',')) {
+    try {
+      std::size_t used = 0;
+      const float x = std::stof(field, &used);
+      if (used != field.size() || !std::isfinite(x)) throw std::invalid_argument(field);
+      v.push_back(x);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError(option, "'" + text + "' is not " + std::to_string(n) + " comma-separated numbers");
+    }
+  }
+  if (v.size() != n) throw CLI::ValidationError(option, "'" + text + "' is not " + std::to_string(n) + " comma-separated numbers");
+  return v;
+}
+
+glm::vec3 vec3_of(const std::string& text, const std::string& option) {
+  const std::vector<float> v = parse_numbers(text, 3, option);
+  return {v[0], v[1], v[2]};
+}
+
+ModelView model_view(const RenderArgs& args) {
+  ModelView view;
+  if (args.width) view.width = args.width;
+  if (args.height) view.height = args.height;
+  if (args.camera >= 0) view.camera = args.camera;
+  if (!args.orbit.empty()) {
+    const std::vector<float> o = parse_numbers(args.orbit, 2, "--orbit");
+    view.orbit = glm::vec2(o[0], o[1]);
+  }
+  if (!args.eye.empty()) view.eye = vec3_of(args.eye, "--eye");
+  if (!args.target.empty()) view.target = vec3_of(args.target, "--target");
+  if (!args.up.empty()) view.up = vec3_of(args.up, "--up");
+  if (args.fov > 0) view.fov_y_deg = args.fov;
+  return view;
+}
+
+// The input: "-" (a JSON scene on stdin), a scene file, or a model file.
+Scene load_input(const RenderArgs& args, const LoadOptions& options) {
+  const ModelView view = model_view(args);
+  if (args.input != "-" && is_model_file(args.input)) return load_model_scene(args.input, options, view);
+  std::string ext = std::filesystem::path(args.input).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (args.input != "-" && ext != ".json")
+    throw Error(args.input + ": unsupported input type " + (ext.empty() ? "(no extension)" : ext) +
+                " (valgus reads .json .gltf .glb .obj .ply .stl, or - for a JSON scene on stdin)");
+  Scene scene;
+  if (args.input == "-") {
+    std::string text;
+    char buffer[65536];
+    while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+      text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+      if (text.size() > options.memory_limit())
+        throw Error("<stdin>: the scene is larger than the memory limit of " + format_bytes(options.memory_limit()) +
+                    " (--max-memory)");
+    }
+    // Mesh paths in a scene from stdin are relative to the working folder.
+    scene = parse_scene(text, (std::filesystem::current_path() / "<stdin>").string(), options);
+  } else {
+    scene = load_scene(args.input, options);
+  }
+  if (args.width) scene.width = args.width;
+  if (args.height) scene.height = args.height;
+  apply_camera_overrides(scene.camera, view);
+  return scene;
+}
+
+std::uint64_t triangle_count(const Scene& scene) {
+  std::uint64_t n = 0;
+  for (const Object& o : scene.objects) n += scene.meshes[o.mesh].triangles.size();
+  return n;
+}
+
+// 69451 -> "69 451" (a space between groups of three, as the SI writes it).
+std::string grouped(std::uint64_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ' ';
+    out += digits[i];
+  }
+  return out;
+}
+
+// Bytes per pixel the output holds at once: linear float RGB and the
+// writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
+constexpr double kExrBytesPerPixel = 24, kSrgbBytesPerPixel = 8;
+
+void check_image_memory(const std::string& output, const Scene& scene, bool linear, const LoadOptions& options) {
+  const double bytes = static_cast<double>(scene.width) * scene.height *
+                       (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel);
+  if (bytes > static_cast<double>(options.memory_limit())) {
+    throw Error(output + ": a " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
+                (linear ? " float" : " 8-bit") + " image needs about " +
+                format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
+                format_bytes(options.memory_limit()) + " (--max-memory)");
+  }
+}
 
 double peak_rss_mb() {
   rusage usage{};
@@ -43,7 +174,7 @@ double peak_rss_mb() {
 // each frame's time in ms.
 template <typename Target>
 std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
-                                  RenderStats& stats) {
+                                  RenderStats& stats, RenderTimeout& timeout) {
   Renderer renderer({args.threads});
   std::vector<double> ms;
   for (int i = 0; i < args.repeat; ++i) {
@@ -52,6 +183,7 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  timeout.start_writing();
   if constexpr (std::is_same_v<Target, Image>)
     write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
   else
@@ -59,24 +191,88 @@ std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, co
   return ms;
 }
 
+std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
+                                 TraceStats& stats) {
+  ProgressBar bar(!args.quiet);
+  RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
+  Image image;
+  std::vector<double> ms;
+  for (int i = 0; i < args.repeat; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    tracer.render(scene, image, &stats);
+    const auto end = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  }
+  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+  return ms;
+}
+
 void run(const RenderArgs& args) {
-  const std::string output =
-      args.output.empty() ? std::filesystem::path(args.input).stem().string() + ".png" : args.output;
+  const std::string stem = std::filesystem::path(args.input).stem().string();
+  if (!args.frames.empty()) {
+    const FrameRange range = parse_frame_range(args.frames);
+    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
+    check_frame_pattern(pattern);
+    LoadOptions frame_options;
+    frame_options.crease_deg = args.crease_deg;
+    Scene scene = load_input(args, frame_options);
+    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
+    return;
+  }
+  const bool to_stdout = args.output == "-";
+  if (to_stdout && args.format.empty())
+    throw CLI::ValidationError("-o -", "writing to stdout needs --format png, ppm or exr");
+  // -o -: the image is written to a private temporary file, then copied to stdout.
+  const std::filesystem::path temporary =
+      to_stdout ? std::filesystem::temp_directory_path() /
+                      ("valgus-stdout-" + std::to_string(::getpid()) + "." + args.format)
+                : std::filesystem::path();
+  const std::string output = to_stdout ? temporary.string()
+                             : args.output.empty() ? (args.input == "-" ? "stdin" : stem) + ".png"
+                                                   : args.output;
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
-  Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
-  if (args.width) scene.width = args.width;
-  if (args.height) scene.height = args.height;
+  RenderTimeout timeout(args.timeout_s);
+  LoadOptions options;
+  options.allow_outside_paths = args.allow_outside_paths;
+  options.max_memory = args.max_memory;
+  options.crease_deg = args.crease_deg;
+  const Scene scene = load_input(args, options);
+  check_image_memory(output, scene, linear, options);
 
   RenderStats stats;
+  TraceStats rays;
   std::vector<double> ms;
-  if (linear) {
+  const bool ray = args.renderer == "ray";
+  if (ray) {
+    ms = trace_frames(args, scene, output, rays);
+  } else if (linear) {
     Image image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
   } else {
     SrgbImage image;
-    ms = render_frames(args, scene, output, image, stats);
+    ms = render_frames(args, scene, output, image, stats, timeout);
+  }
+
+  if (to_stdout) {
+    const std::string bytes = read_regular_file(output, options.memory_limit());
+    std::filesystem::remove(temporary);
+    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+    std::fflush(stdout);
+  }
+  // Nothing reached the rasterizer: say why rather than leave a blank image.
+  if (!ray && stats.triangles_in > 0 && stats.triangles_raster == 0)
+    std::fprintf(stderr,
+                 "valgus: warning: nothing visible: all %s triangles were culled (back-facing, degenerate or "
+                 "outside the view); check the camera (--eye, --target, --orbit)\n",
+                 grouped(stats.triangles_in).c_str());
+  if (!args.quiet && !args.stats_json) {
+    char line[256];
+    std::snprintf(line, sizeof line, "wrote %s (%d×%d, %s triangles, %.1f ms)\n",
+                  to_stdout ? "stdout" : output.c_str(), scene.width, scene.height,
+                  grouped(triangle_count(scene)).c_str(), *std::min_element(ms.begin(), ms.end()));
+    std::fputs(line, stderr);
   }
 
   if (args.stats_json) {
@@ -85,13 +281,21 @@ void run(const RenderArgs& args) {
     const std::size_t n = sorted.size();
     const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
     // ordered_json: the keys in the order issue 2 gives them.
-    const nlohmann::ordered_json line = {{"frames", n},
-                                         {"median_ms", median},
-                                         {"min_ms", sorted.front()},
-                                         {"triangles", stats.triangles_in},
-                                         {"width", scene.width},
-                                         {"height", scene.height},
-                                         {"peak_rss_mb", peak_rss_mb()}};
+    nlohmann::ordered_json line = {{"frames", n},
+                                   {"median_ms", median},
+                                   {"min_ms", sorted.front()},
+                                   {"triangles", stats.triangles_in},
+                                   {"width", scene.width},
+                                   {"height", scene.height},
+                                   {"peak_rss_mb", peak_rss_mb()}};
+    if (ray) {
+      std::uint64_t triangles = 0;
+      for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
+      line["triangles"] = triangles;
+      line["camera_rays"] = rays.camera_rays;
+      line["secondary_rays"] = rays.secondary_rays;
+      line["shadow_rays"] = rays.shadow_rays;
+    }
     std::printf("%s\n", line.dump().c_str());
   }
 }
@@ -101,14 +305,54 @@ void run(const RenderArgs& args) {
 void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "render a scene file (.json) or a mesh file (.gltf .glb .obj .ply .stl)");
-  cmd->add_option("input", args->input, "scene or mesh file")->required();
-  cmd->add_option("-o,--output", args->output, "image file: .png (8-bit sRGB), .ppm, .exr (linear float)");
+  cmd->add_option("input", args->input, "scene (.json, or - for stdin) or mesh file")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "image file: .png (8-bit sRGB), .ppm, .exr (linear float); - for stdout with --format "
+                  "(default: <input stem>.png)");
+  cmd->add_option("--format", args->format, "image format for -o -: png, ppm or exr")
+      ->check(CLI::IsMember({"png", "ppm", "exr"}));
+  cmd->add_option("--crease", args->crease_deg,
+                  "computed normals stay hard at edges sharper than this many degrees (0 flat, 180 smooth)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  cmd->add_option("--camera", args->camera, "model file: use its N-th glTF camera (0-based; default: its first, if any)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--orbit", args->orbit,
+                  "model file: the default view from azimuth,elevation in degrees (default 35,25: a three-quarter "
+                  "view from above)");
+  cmd->add_option("--eye", args->eye, "camera position X,Y,Z (overrides the scene or file)");
+  cmd->add_option("--target", args->target, "point the camera looks at X,Y,Z");
+  cmd->add_option("--up", args->up, "camera up vector X,Y,Z");
+  cmd->add_option("--fov", args->fov, "vertical field of view in degrees")->check(CLI::Range(0.01, 179.0));
   cmd->add_option("--width", args->width, "image width, overrides the scene")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", args->height, "image height, overrides the scene")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
+  cmd->add_option("--frames", args->frames,
+                  "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
+      ->excludes("--repeat")->excludes("--stats-json");
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
+      ->check(CLI::IsMember({"raster", "ray"}));
+  cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
+      ->check(CLI::Range(1, kMaxSamplesPerPixel));
+  cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
+      ->check(CLI::Range(0, kMaxTraceDepth));
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no \"wrote ...\" line");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-memory", args->max_memory,
+                  "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "
+                  "(default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--allow-outside-paths", args->allow_outside_paths,
+                "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
   cmd->callback([args] { run(*args); });
 }
 

@@ -64,6 +64,7 @@ class Flattener {
       out_.materials.clear();
     }
     for (unsigned i = 0; i < scene_.mNumLights; ++i) add_light(*scene_.mLights[i]);
+    for (unsigned i = 0; i < scene_.mNumCameras; ++i) add_camera(*scene_.mCameras[i]);
     return std::move(out_);
   }
 
@@ -151,6 +152,31 @@ class Flattener {
     }
   }
 
+  // A glTF camera looks along its node's -Z with +Y up (assimp's mLookAt,
+  // mUp), from the node's origin. assimp stores the horizontal field of view
+  // 2·atan(tan(yfov/2)·aspect) (aspect 1 when the file gives none); yfov is
+  // recovered from it. Orthographic cameras are left out.
+  void add_camera(const aiCamera& c) {
+    if (c.mOrthographicWidth > 0) return;
+    const glm::dmat4 world = world_transform(scene_.mRootNode->FindNode(c.mName));
+    Camera out;
+    out.eye = glm::vec3(world * glm::dvec4(c.mPosition.x, c.mPosition.y, c.mPosition.z, 1.0));
+    const glm::dvec3 look = glm::dmat3(world) * glm::dvec3(c.mLookAt.x, c.mLookAt.y, c.mLookAt.z);
+    const glm::dvec3 up = glm::dmat3(world) * glm::dvec3(c.mUp.x, c.mUp.y, c.mUp.z);
+    if (!(glm::length(look) > 0) || !(glm::length(up) > 0) || !std::isfinite(out.eye.x + out.eye.y + out.eye.z))
+      throw Error(path_ + ": camera \"" + c.mName.C_Str() + "\": degenerate transform");
+    out.target = out.eye + glm::vec3(glm::normalize(look));
+    out.up = glm::vec3(glm::normalize(up));
+    const double aspect = c.mAspect > 0 ? c.mAspect : 1.0;
+    out.fov_y_deg = static_cast<float>(glm::degrees(2 * std::atan(std::tan(c.mHorizontalFOV / 2.0) / aspect)));
+    if (c.mClipPlaneNear > 0) out.near = c.mClipPlaneNear;
+    if (c.mClipPlaneFar > out.near) out.far = c.mClipPlaneFar;
+    else out.far = out.near * 1e5f;  // glTF: no zfar is an infinite projection
+    if (!(out.fov_y_deg > 0 && out.fov_y_deg < 180))
+      throw Error(path_ + ": camera \"" + c.mName.C_Str() + "\": field of view is not within (0, 180) degrees");
+    out_.cameras.push_back(out);
+  }
+
   void add_light(const aiLight& l) {
     Light light;
     switch (l.mType) {
@@ -200,7 +226,7 @@ MeshFile import_with_assimp(const std::string& path, const AssimpOptions& option
   // before JoinIdenticalVertices lets UV seams share vertices, so that
   // computed normals stay smooth across them.
   int remove = aiComponent_TEXCOORDS | aiComponent_COLORS | aiComponent_TANGENTS_AND_BITANGENTS |
-               aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS | aiComponent_TEXTURES | aiComponent_CAMERAS;
+               aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS | aiComponent_TEXTURES;
   if (!options.keep_normals) remove |= aiComponent_NORMALS;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, remove);
   // No aiProcess_GenNormals / GenSmoothNormals: normals are ours to compute.

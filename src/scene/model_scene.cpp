@@ -1,9 +1,12 @@
 // load_model_scene: `valgus render model.obj` without a scene file. The
-// defaults chosen here are documented in docs/scene-format.md.
+// defaults chosen here are documented in docs/scene-format.md, "Model files".
 #include "scene/mesh_file.h"
 #include "scene/scene_meshes.h"
 
+#include <valgus/error.h>
 #include <valgus/scene_io.h>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -15,30 +18,84 @@ namespace valgus {
 namespace {
 
 constexpr float kFovY = 45;       // degrees
-constexpr float kMargin = 1.1f;   // bounding sphere radius kept free around the model
+constexpr float kMargin = 1.05f;  // the bounding sphere, 5 % larger, fits the narrower field of view
 constexpr float kAmbient = 0.1f;
 
-// Looks along -Z at the centre of the bounding box, from just far enough
-// for the bounding sphere (with a margin) to fit the vertical field of view.
-Camera frame_bounds(const std::vector<glm::vec3>& positions) {
+struct Sphere {
+  glm::vec3 centre;
+  float radius;
+};
+
+// Centred on the bounding box, just large enough for every vertex.
+Sphere bounding_sphere(const std::vector<glm::vec3>& positions) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const glm::vec3& p : positions) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
   const glm::vec3 centre = 0.5f * (lo + hi);
-  float radius = 0.5f * glm::length(hi - lo);
+  float radius = 0;
+  for (const glm::vec3& p : positions) radius = std::max(radius, glm::length(p - centre));
   if (!(radius > 0)) radius = 1;  // a single point: any scale will do
-  const float distance = kMargin * radius / std::sin(glm::radians(kFovY) / 2);
+  return {centre, radius};
+}
+
+// Near and far planes around the sphere as seen from the eye (an eye inside
+// it keeps a near plane of 1/1000 of the radius).
+void fit_clip_planes(Camera& c, const Sphere& s) {
+  const float d = glm::length(c.eye - s.centre);
+  c.near = std::max(d - s.radius, 1e-3f * s.radius) * 0.9f;
+  c.far = (d + s.radius) * 1.1f;
+}
+
+// Looks at the sphere's centre from azimuth/elevation, from just far enough
+// for the sphere (with the margin) to fit the narrower of the vertical and
+// horizontal fields of view of a width x height image.
+Camera default_view(const Sphere& s, glm::vec2 orbit_deg, int width, int height, float fov_y_deg) {
+  const float az = glm::radians(orbit_deg.x), el = glm::radians(orbit_deg.y);
+  const float half_v = glm::radians(fov_y_deg) / 2;
+  const float half_h = std::atan(std::tan(half_v) * static_cast<float>(width) / static_cast<float>(height));
+  const float distance = kMargin * s.radius / std::sin(std::min(half_v, half_h));
   Camera c;
-  c.eye = centre + glm::vec3(0, 0, distance);
-  c.target = centre;
-  c.up = glm::vec3(0, 1, 0);
-  c.fov_y_deg = kFovY;
-  // The model lies between distance - radius and distance + radius.
-  c.near = (distance - radius) / 2;
-  c.far = (distance + radius) * 2;
+  c.target = s.centre;
+  c.eye = s.centre + distance * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  // Straight up or down, +Y cannot be up: use the direction of azimuth 0 then.
+  const bool vertical = std::abs(std::cos(el)) < 1e-4f;
+  c.up = vertical ? glm::vec3(-std::sin(az), 0, -std::cos(az)) * (el > 0 ? 1.0f : -1.0f) : glm::vec3(0, 1, 0);
+  c.fov_y_deg = fov_y_deg;
+  fit_clip_planes(c, s);
   return c;
+}
+
+// Key, fill and rim lights fixed to the camera (x right, y up, z towards the
+// viewer), as directions *towards* the light and intensities. A white
+// material (k_a = k_d = 1, no specular) peaks at 0.1 + 0.80 = 0.90 where the
+// key light meets the surface head-on (a test checks every subset of lights
+// at once), so nothing clips.
+struct RigLight {
+  glm::vec3 towards;
+  float intensity;
+};
+constexpr RigLight kRig[] = {
+    {{-1.0f, 1.0f, 1.0f}, 0.80f},   // key: upper left, in front
+    {{1.0f, -0.2f, 0.8f}, 0.25f},   // fill: right, a little below
+    {{0.3f, 1.0f, -1.2f}, 0.30f},   // rim: above and behind, lights the silhouette
+};
+
+std::vector<Light> camera_rig(const Camera& c) {
+  const glm::vec3 back = glm::normalize(c.eye - c.target);
+  const glm::vec3 right = glm::normalize(glm::cross(c.up, back));
+  const glm::vec3 up = glm::cross(back, right);
+  std::vector<Light> lights;
+  for (const RigLight& r : kRig) {
+    Light l;
+    l.type = LightType::directional;
+    const glm::vec3 t = glm::normalize(r.towards);
+    l.direction = -glm::normalize(t.x * right + t.y * up + t.z * back);  // the way the light travels
+    l.color = glm::vec3(r.intensity);
+    lights.push_back(l);
+  }
+  return lights;
 }
 
 }  // namespace
@@ -49,22 +106,38 @@ bool is_model_file(const std::string& path) {
   return ext == ".gltf" || ext == ".glb" || ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
-Scene load_model_scene(const std::string& path) {
-  MeshFile file = read_mesh_file(path);
+void apply_camera_overrides(Camera& camera, const ModelView& view) {
+  if (view.eye) camera.eye = *view.eye;
+  if (view.target) camera.target = *view.target;
+  if (view.up) camera.up = *view.up;
+  if (view.fov_y_deg) camera.fov_y_deg = *view.fov_y_deg;
+  const glm::vec3 look = camera.target - camera.eye;
+  if (!(glm::length(look) > 0)) throw Error("the camera's eye and target are the same point (--eye, --target)");
+  if (!(glm::length(glm::cross(glm::normalize(look), glm::normalize(camera.up))) > 1e-6f))
+    throw Error("the camera's up is parallel to its view direction (--eye, --target, --up): choose another --up");
+}
+
+Scene load_model_scene(const std::string& path, const LoadOptions& options, const ModelView& view) {
+  MeshFile file = read_mesh_file(path, options);
   Scene scene;
-  scene.width = 800;
-  scene.height = 600;
+  scene.width = view.width;
+  scene.height = view.height;
   scene.ambient = glm::vec3(kAmbient);
-  scene.camera = frame_bounds(file.mesh.positions);
-  scene.materials = file.materials;
-  scene.lights = file.lights;
-  if (scene.lights.empty()) {
-    // A head light: parallel light travelling from the eye along the view.
-    Light head;
-    head.type = LightType::directional;
-    head.direction = glm::vec3(0, 0, -1);
-    scene.lights.push_back(head);
+  const Sphere sphere = bounding_sphere(file.mesh.positions);
+  if (view.camera && *view.camera >= static_cast<int>(file.cameras.size()))
+    throw Error(path + ": --camera " + std::to_string(*view.camera) + ": the file has " +
+                std::to_string(file.cameras.size()) + " camera" + (file.cameras.size() == 1 ? "" : "s") +
+                (file.cameras.empty() ? "" : " (0 to " + std::to_string(file.cameras.size() - 1) + ")"));
+  if (!view.orbit && !file.cameras.empty()) {
+    scene.camera = file.cameras[view.camera.value_or(0)];
+  } else {
+    const glm::vec2 orbit = view.orbit.value_or(glm::vec2(kModelAzimuthDeg, kModelElevationDeg));
+    scene.camera = default_view(sphere, orbit, view.width, view.height, view.fov_y_deg.value_or(kFovY));
   }
+  apply_camera_overrides(scene.camera, view);
+  if (view.eye || view.target) fit_clip_planes(scene.camera, sphere);
+  scene.materials = file.materials;
+  scene.lights = file.lights.empty() ? camera_rig(scene.camera) : file.lights;
   Object object;
   object.shading = ShadingMode::phong;
   MaterialPlacement placement;
@@ -74,7 +147,8 @@ Scene load_model_scene(const std::string& path) {
     placement.fallback = add_default_material(scene);
   }
   object.material = file_materials ? tm[0] : placement.fallback;
-  scene.meshes.push_back(scene_mesh(std::move(file), NormalWeighting::unit, file_materials ? &placement : nullptr, false));
+  scene.meshes.push_back(scene_mesh(std::move(file), {NormalWeighting::unit, options.crease_deg},
+                                    file_materials ? &placement : nullptr, false));
   scene.objects.push_back(object);
   return scene;
 }

@@ -4,12 +4,12 @@
 
 namespace valgus {
 
-Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacement* placement, bool mirrored) {
+Mesh scene_mesh(MeshFile file, const NormalRecipe& normals, const MaterialPlacement* placement, bool mirrored) {
   Mesh mesh;
   mesh.positions = std::move(file.mesh.positions);
   mesh.triangles = std::move(file.mesh.triangles);
   if (file.mesh.normals.empty()) {
-    compute_vertex_normals(mesh, weighting);
+    compute_crease_normals(mesh, normals.weighting, normals.crease_deg);
   } else {
     mesh.normals = std::move(file.mesh.normals);
   }

@@ -3,6 +3,7 @@
 #include "scene/json_node.h"
 
 #include <valgus/scene.h>
+#include <valgus/scene_io.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -11,12 +12,19 @@
 
 namespace valgus::scene_parts {
 
+// The "camera" object, or one of the animation's camera keys (which also
+// take "frame"); keys absent from the file keep their value in `base`.
+Camera parse_camera(const json::Node& node, const Camera& base, bool animation_key = false);
+// The "animation" object; `camera` is the scene's (the keys' defaults).
+CameraAnimation parse_animation(const json::Node& node, const Camera& camera);
+
 Light parse_light(const json::Node& node);
 Material parse_material(const json::Node& node, const std::string& name);
 
 struct ObjectDefaults {
   ShadingMode shading = ShadingMode::gouraud;
   NormalWeighting normals = NormalWeighting::unit;
+  double crease_deg = LoadOptions::kDefaultCreaseDeg;  // --crease
 };
 
 // Appends the "objects" array to `scene` (meshes, and materials that come
@@ -24,6 +32,6 @@ struct ObjectDefaults {
 // indices in scene.materials; mesh paths are relative to `base_dir`.
 void parse_objects(const json::Node& objects, const ObjectDefaults& defaults,
                    const std::map<std::string, std::uint32_t>& materials,
-                   const std::filesystem::path& base_dir, Scene& scene);
+                   const std::filesystem::path& base_dir, const LoadOptions& options, Scene& scene);
 
 }  // namespace valgus::scene_parts

@@ -2,7 +2,7 @@
 // rendered directly, --width/--height, --repeat with --stats-json, the PPM and
 // EXR writers, degenerate triangles, and the permissions of the output file.
 // Expected pixels are worked out here from the documented conventions
-// (docs/scene-format.md: the camera that frames a model, the head light, the
+// (docs/scene-format.md: the camera that frames a model, the default lights, the
 // default material) and the IEC 61966-2-1 curve, not taken from earlier runs.
 #include "app/cli.h"
 
@@ -48,29 +48,36 @@ void render_ok(const fs::path& dir, const std::string& args, const std::string& 
   EXPECT_EQ(r.err, "");
 }
 
-// The square fixture (2 x 2 in z = 0, facing +z) rendered as a model scene,
-// worked out by hand. Its bounds have centre 0 and bounding-sphere radius
-// r = sqrt(2); the camera sits at distance d = 1.1 r / sin(22.5 deg) with
-// fov_y 45, so at z = 0 the image's half-height spans d tan(22.5 deg) =
-// 1.1 r / cos(22.5 deg) world units: the square's half side of 1 unit is
-// (H / 2) cos(22.5 deg) / (1.1 sqrt 2) pixels about the image centre. Inside,
-// the head light shines along the normal (n.l = 1) on the default material
-// (k_a = 1, k_d = 0.8, k_s = 0) under ambient 0.1: I = 0.1 + 0.8 = 0.9 in
-// every channel. Outside: the black background.
+// The square fixture (2 x 2 in z = 0, facing +z) rendered as a model scene
+// seen head-on (--orbit 0,0), worked out by hand. Its bounds have centre 0
+// and bounding-sphere radius r = sqrt(2); for aspect >= 1 the vertical
+// half-angle 22.5 deg is the narrower, so the camera sits at distance
+// d = 1.05 r / sin(22.5 deg) and at z = 0 the image's half-height spans
+// d tan(22.5 deg) = 1.05 r / cos(22.5 deg) world units: the square's half
+// side of 1 unit is (H / 2) cos(22.5 deg) / (1.05 sqrt 2) pixels about the
+// image centre. Inside, the default lights (docs/scene-format.md) reach the
+// normal n = +z, which is the camera's "back" axis: the key light from
+// (-1, 1, 1)/sqrt 3 gives n.l = 0.577350 at 0.8, the fill from
+// (1, -0.2, 0.8)/1.296148 gives 0.617213 at 0.25, the rim (from behind)
+// nothing. On the default material (k_a = 1, k_d = 0.8, k_s = 0) under
+// ambient 0.1: I = 0.1 + 0.8 (0.8 * 0.577350 + 0.25 * 0.617213) = 0.592947
+// in every channel. Outside: the black background.
+constexpr double kSquareLinear = 0.1 + 0.8 * (0.8 * 0.577350 + 0.25 * 0.617213);
+
 void expect_framed_square(const Image& image, int width, int height) {
   ASSERT_EQ(image.width, width);
   ASSERT_EQ(image.height, height);
-  const double half = height / 2.0 * std::cos(glm::radians(22.5)) / (1.1 * std::sqrt(2.0));
+  const double half = height / 2.0 * std::cos(glm::radians(22.5)) / (1.05 * std::sqrt(2.0));
   int covered = 0, wrong = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const bool inside = std::abs(x + 0.5 - width / 2.0) < half && std::abs(y + 0.5 - height / 2.0) < half;
       covered += inside;
-      for (int c = 0; c < 3; ++c) wrong += code_in(image, x, y, c) != (inside ? code(0.9) : 0);
+      for (int c = 0; c < 3; ++c) wrong += code_in(image, x, y, c) != (inside ? code(kSquareLinear) : 0);
     }
   EXPECT_EQ(wrong, 0) << "channel values differing from the hand-worked image (" << covered << " pixels covered)";
   EXPECT_GT(covered, 0);
-  EXPECT_EQ(code_in(image, width / 2, height / 2, 1), code(0.9)) << "centre pixel";
+  EXPECT_EQ(code_in(image, width / 2, height / 2, 1), code(kSquareLinear)) << "centre pixel";
 }
 
 // ---- each model format rendered directly ---------------------------------
@@ -79,9 +86,8 @@ class AppRenderModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(AppRenderModel, SquareFramedAndLit) {
   const fs::path dir = testing::temp_dir("render-model-" + GetParam());
-  render_ok(dir, shell_quote(fixture("square." + GetParam())) + " -o out.png");
-  // The model scene's default size is 800 x 600: the square covers pixels
-  // 222..577 by 122..477 (356 x 356).
+  render_ok(dir, shell_quote(fixture("square." + GetParam())) + " --orbit 0,0 -o out.png");
+  // The model scene's default size is 800 x 600.
   expect_framed_square(read_png((dir / "out.png").string()), 800, 600);
 }
 
@@ -89,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderModel, ::testing::Values("obj", "pl
 
 TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
   const fs::path dir = testing::temp_dir("render-default-name");
-  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 80 --height 60");
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 80 --height 60");
   expect_framed_square(read_png((dir / "square.png").string()), 80, 60);
 }
 
@@ -97,8 +103,8 @@ TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
 
 TEST(AppRenderCommand, WidthAndHeightOverrideTheModelScene) {
   const fs::path dir = testing::temp_dir("render-override-model");
-  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 200 --height 100 -o out.png");
-  // Aspect 2: the square stays square (60 x 60 pixels about (100, 50)).
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 200 --height 100 -o out.png");
+  // Aspect 2: the square stays square about (100, 50).
   expect_framed_square(read_png((dir / "out.png").string()), 200, 100);
 }
 
@@ -298,7 +304,7 @@ TEST(AppRenderOutputFormat, ExrFloatAndHalf) {
 
 TEST(AppRenderOutputFormat, ExtensionCaseDoesNotMatter) {
   const fs::path dir = testing::temp_dir("render-upper-ext");
-  render_ok(dir, shell_quote(fixture("square.stl")) + " --width 40 --height 30 -o OUT.PNG");
+  render_ok(dir, shell_quote(fixture("square.stl")) + " --orbit 0,0 --width 40 --height 30 -o OUT.PNG");
   expect_framed_square(read_png((dir / "OUT.PNG").string()), 40, 30);
 }
 
@@ -318,7 +324,7 @@ TEST(AppRenderOutputFile, PermissionsFollowTheUmask) {
 TEST(AppRenderOutputFile, ReplacesAnExistingFileAndLeavesNoTemporary) {
   const fs::path dir = testing::temp_dir("render-replace");
   testing::write_bytes(dir / "out.png", "not a picture");
-  render_ok(dir, shell_quote(fixture("square.ply")) + " --width 40 --height 30 -o out.png");
+  render_ok(dir, shell_quote(fixture("square.ply")) + " --orbit 0,0 --width 40 --height 30 -o out.png");
   expect_framed_square(read_png((dir / "out.png").string()), 40, 30);
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());

@@ -91,7 +91,7 @@ TEST(ColorSpectralCsv, MissingFileAndWrongColumnCount) {
     load_spectral_csv("/nonexistent/x.csv");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.csv: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/x.csv: no such file"), std::string::npos);
   }
   // The observer table has three value columns, not one.
   const auto three = std::filesystem::temp_directory_path() / "valgus-three-columns.csv";

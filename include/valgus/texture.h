@@ -1,0 +1,196 @@
+#pragma once
+// Decoded textures, samplers and material texture references (docs/design.md,
+// "Textures"). A texture is decoded once, at load, into float texels in linear
+// light with its whole mip chain, so that sampling never converts or allocates.
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace valgus {
+
+// What the stored 8/16-bit codes of an image mean. Colour textures (glTF
+// baseColor, emissive; MTL map_Kd, map_Ks, map_Ke) are sRGB-encoded and are
+// decoded with the IEC 61966-2-1 curve; data textures (normal,
+// metallicRoughness, occlusion) are linear and only scaled to [0, 1]. Alpha is
+// linear in both.
+enum class TextureEncoding { srgb, linear };
+
+// Wrap modes, as glTF's sampler.wrapS/wrapT codes (OpenGL's enums).
+enum class TextureWrap : std::uint32_t {
+  repeat = 10497,           // GL_REPEAT
+  clamp_to_edge = 33071,    // GL_CLAMP_TO_EDGE
+  mirrored_repeat = 33648,  // GL_MIRRORED_REPEAT
+};
+
+// Magnification filter, as glTF's sampler.magFilter codes.
+enum class MagFilter : std::uint32_t {
+  nearest = 9728,  // GL_NEAREST
+  linear = 9729,   // GL_LINEAR
+};
+
+// Minification filter, as glTF's sampler.minFilter codes. The first word
+// filters within a level, the second between levels (OpenGL's meaning).
+enum class MinFilter : std::uint32_t {
+  nearest = 9728,                 // GL_NEAREST: level 0 only
+  linear = 9729,                  // GL_LINEAR: level 0 only
+  nearest_mipmap_nearest = 9984,  // nearest texel of the nearest level
+  linear_mipmap_nearest = 9985,   // bilinear in the nearest level
+  nearest_mipmap_linear = 9986,   // nearest texel in the two nearest levels, blended
+  linear_mipmap_linear = 9987,    // trilinear
+};
+
+// glTF: "When undefined, a sampler with repeat wrapping and auto filtering
+// SHOULD be used"; auto filtering is taken as the Khronos Sample Viewer does:
+// linear magnification and trilinear minification.
+struct Sampler {
+  TextureWrap wrap_s = TextureWrap::repeat;
+  TextureWrap wrap_t = TextureWrap::repeat;
+  MagFilter mag = MagFilter::linear;
+  MinFilter min = MinFilter::linear_mipmap_linear;
+};
+
+// One level of the mip chain: width * height texels of `channels` floats,
+// row-major, row 0 is the image's first (top) row, texel (i, j) has its centre
+// at uv = ((i + 1/2) / width, (j + 1/2) / height).
+struct TextureLevel {
+  int width = 0;
+  int height = 0;
+  std::vector<float> texels;
+};
+
+struct Texture {
+  std::string source;  // file path, or "model.gltf: images[2]", for messages
+  int width = 0;       // of level 0
+  int height = 0;
+  int channels = 0;    // 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
+  // What the file's codes meant. The texels below are already decoded: linear
+  // light for sRGB colour, code / max code for linear data.
+  TextureEncoding encoding = TextureEncoding::linear;
+  // Level 0 is the image; each next level halves both sizes (rounding down,
+  // never below 1) down to 1 x 1, built in linear light with a box filter
+  // over each texel's footprint (make_texture). Only level 0 when the
+  // sampler's minification filter uses no mipmaps.
+  std::vector<TextureLevel> levels;
+  Sampler sampler;
+};
+
+// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv.
+struct TextureTransform {
+  glm::vec2 offset{0, 0};
+  float rotation = 0;  // radians, as in the extension
+  glm::vec2 scale{1, 1};
+};
+
+// A material's use of a texture (glTF textureInfo).
+struct TextureRef {
+  std::int32_t index = -1;   // into Scene::textures; -1 = no texture
+  std::uint32_t texcoord = 0;  // 0 = Mesh::uv0, 1 = Mesh::uv1 (KHR_texture_transform's texCoord already applied)
+  float scale = 1;  // normalTexture.scale, or occlusionTexture.strength; 1 otherwise
+  TextureTransform transform;
+  bool present() const { return index >= 0; }
+};
+
+// The texture slots a material can fill, by meaning. glTF fills base_color,
+// metallic_roughness, normal, occlusion, emissive; MTL fills base_color
+// (map_Kd), specular (map_Ks), normal (norm, map_Bump), emissive (map_Ke).
+enum class TextureSlot : std::size_t {
+  base_color,          // sRGB RGBA: multiplies k_d / baseColorFactor
+  metallic_roughness,  // linear: G = roughness, B = metallic
+  normal,              // linear: tangent-space normal, (2c - 1) * (scale, scale, 1)
+  occlusion,           // linear: R, strength applies to the ambient term only
+  emissive,            // sRGB RGB: multiplies E / emissiveFactor
+  specular,            // sRGB RGB: multiplies k_s (MTL map_Ks)
+  count,
+};
+
+// Per-material texture references, indexed by TextureSlot; what the importers
+// return next to each Material (the material module reads them from here).
+struct MaterialTextures {
+  std::array<TextureRef, static_cast<std::size_t>(TextureSlot::count)> slots{};
+  TextureRef& operator[](TextureSlot s) { return slots[static_cast<std::size_t>(s)]; }
+  const TextureRef& operator[](TextureSlot s) const { return slots[static_cast<std::size_t>(s)]; }
+};
+
+// ---- Decoding ---------------------------------------------------------------
+
+// An image's stored codes as the file holds them, before any interpretation:
+// width * height * channels samples, row-major from the top row, each of
+// `bit_depth` 8 (one byte) or 16 (native-endian std::uint16_t in two bytes).
+// Palette images are expanded to RGB(A), grey below 8 bits to 8 bits, a tRNS
+// chunk to an alpha channel.
+struct DecodedImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  int bit_depth = 8;
+  std::vector<std::uint8_t> samples;
+};
+
+// Largest image decoded: sides up to 16384 and at most 2^25 texels (a
+// 32-bit-float RGBA level 0 of 512 MiB), checked from the header before any
+// texel is allocated.
+inline constexpr int kMaxTextureSide = 16384;
+inline constexpr std::int64_t kMaxTextureTexels = std::int64_t{1} << 25;
+
+// Decodes a PNG (libpng: 1/2/4/8/16-bit grey, grey+alpha, RGB, RGBA,
+// palette) or a baseline/progressive JPEG (libjpeg-turbo: grey or YCbCr),
+// recognised by their signatures, from bytes in memory. `name` starts each
+// error: throws valgus::Error "name: what" for a corrupt or truncated file,
+// an image too large, or any other format (KTX2 is named as such).
+DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size, const std::string& name);
+
+// ---- Building ----------------------------------------------------------------
+
+// IEC 61966-2-1 decoding of code / max_code, evaluated in double and rounded
+// once to float: the exact formula, no table approximation.
+float srgb_code_to_linear(unsigned code, unsigned max_code);
+
+// Level 0 from the codes (sRGB colour decoded to linear light, linear data
+// and alpha scaled by 1 / max code), then the mip chain when the sampler
+// needs one.
+Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const Sampler& sampler,
+                     std::string source);
+
+// The level below `level`: max(1, floor(w/2)) x max(1, floor(h/2)). Each new
+// texel is the average of the parent texels under its footprint, weighted by
+// the area each covers: for even sizes a 2 x 2 box, for an odd size each new
+// texel spans 2 + 1/w' parent texels (a 3-texel support with partial end
+// weights), so no parent texel is dropped and the mean is kept.
+TextureLevel next_mip_level(const TextureLevel& level, int channels);
+
+// ---- Sampling -----------------------------------------------------------------
+
+// The texel index along one axis for an integer coordinate i (which may lie
+// outside [0, size)), as OpenGL 4.6 section 8.14.2 (table 8.20) defines it:
+// repeat: i mod size; clamp_to_edge: clamp(i, 0, size - 1); mirrored_repeat:
+// (size - 1) - mirror((i mod 2 size) - size), mirror(a) = a >= 0 ? a : -(1 + a).
+int wrap_texel(std::int64_t i, int size, TextureWrap wrap);
+
+// The level of detail, OpenGL 4.6 section 8.14.1: with u = s * width and
+// v = t * height (texel units of level 0), the scale factor
+//   rho = max( sqrt((du/dx)^2 + (dv/dx)^2), sqrt((du/dy)^2 + (dv/dy)^2) )
+// and lambda = log2(rho). duv_dx, duv_dy are the derivatives of the texture
+// coordinates (s, t) per pixel along x and y. -infinity when both are zero.
+float texture_lod(const Texture& texture, glm::vec2 duv_dx, glm::vec2 duv_dy);
+
+// One filtered texel, at texture coordinates uv (glTF convention, texel
+// centres at (i + 1/2) / width) and level of detail lambda, filtered as the
+// texture's sampler says (OpenGL 4.6 sections 8.14 - 8.14.3: magnification
+// when lambda <= c, c = 0.5 for linear magnification with a
+// nearest_mipmap_* minification filter, else 0). Returns linear RGBA: grey
+// is spread over RGB, missing alpha is 1. Non-finite uv sample texel 0.
+glm::vec4 sample_texture(const Texture& texture, glm::vec2 uv, float lambda);
+
+// KHR_texture_transform: uv' = offset + R * (scale * uv) with
+// R = [[cos r, sin r], [-sin r, cos r]] (rows), the extension's
+// translation * rotation * scale matrix written out.
+glm::vec2 apply_texture_transform(const TextureTransform& transform, glm::vec2 uv);
+// The same map's linear part, for derivatives: d(uv') = R * (scale * d(uv)).
+// Transform duv_dx and duv_dy with it before texture_lod.
+glm::vec2 transform_texture_derivative(const TextureTransform& transform, glm::vec2 duv);
+
+}  // namespace valgus
