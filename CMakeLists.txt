@@ -71,7 +71,21 @@ add_custom_command(OUTPUT ${VALGUS_EMBEDDED_DATA}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   DEPENDS ${VALGUS_DATA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   COMMENT "Compiling data/ into the library")
-add_library(valgus STATIC ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
+# Compiled once into libvalgus.a and, with VALGUS_SHARED (position-
+# independent objects, so a second full compile), also libvalgus.so
+# (docs/design.md, "Installing").
+option(VALGUS_SHARED "Also build the shared libvalgus.so" OFF)
+add_library(valgus_objects OBJECT ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
+add_library(valgus STATIC $<TARGET_OBJECTS:valgus_objects>)
+set_target_properties(valgus PROPERTIES EXPORT_NAME valgus_static)
+set(VALGUS_LIBRARIES valgus)
+if(VALGUS_SHARED)
+  set_target_properties(valgus_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_library(valgus_shared SHARED $<TARGET_OBJECTS:valgus_objects>)
+  set_target_properties(valgus_shared PROPERTIES OUTPUT_NAME valgus EXPORT_NAME valgus
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  list(APPEND VALGUS_LIBRARIES valgus_shared)
+endif()
 # Highway (header-only use) compiles the SIMD kernels (lighting, vertex
 # blocks, triangle setup, sRGB encoding) once per instruction set; shading/simd_level.cpp picks one at run time.
 set(VALGUS_AVX2_FLAGS -mavx2 -mbmi2 -mfma -mf16c -mpclmul -maes)
@@ -88,17 +102,24 @@ set_source_files_properties(src/raster/rasterize_avx512.cpp PROPERTIES
 set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block_avx512.cpp src/raster/srgb_rows_avx512.cpp
   src/raster/setup_block_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
-target_include_directories(valgus PUBLIC include PRIVATE src)
-target_compile_options(valgus PRIVATE -Wall -Wextra)
-target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
-target_link_libraries(valgus PUBLIC glm::glm
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG
-          OpenEXR::OpenEXR TBB::tbb Freetype::Freetype embree)
+set(VALGUS_PRIVATE_DEPS assimp::assimp nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG
+    OpenEXR::OpenEXR TBB::tbb Freetype::Freetype embree)
+target_include_directories(valgus_objects PUBLIC include PRIVATE src)
+target_compile_options(valgus_objects PRIVATE -Wall -Wextra)
+target_compile_definitions(valgus_objects PUBLIC GLM_FORCE_XYZW_ONLY)
+target_link_libraries(valgus_objects PUBLIC glm::glm PRIVATE ${VALGUS_PRIVATE_DEPS})
+foreach(lib ${VALGUS_LIBRARIES})
+  target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:include>)
+  target_compile_definitions(${lib} PUBLIC GLM_FORCE_XYZW_ONLY)
+  target_link_libraries(${lib} PUBLIC glm::glm PRIVATE ${VALGUS_PRIVATE_DEPS})
+endforeach()
 
 file(GLOB VALGUS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(valgus_cli ${VALGUS_APP_SOURCES})
 set_target_properties(valgus_cli PROPERTIES OUTPUT_NAME valgus)
 target_compile_definitions(valgus_cli PRIVATE VALGUS_VERSION="${PROJECT_VERSION}")
+include(cmake/install.cmake)
 target_include_directories(valgus_cli PRIVATE src)
 target_compile_options(valgus_cli PRIVATE -Wall -Wextra)
 target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb SDL2::SDL2)
@@ -109,6 +130,8 @@ if(VALGUS_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE VALGUS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  # tests/install/ is a separate project built against the installed package.
+  list(FILTER VALGUS_TEST_SOURCES EXCLUDE REGEX "/tests/install/")
   # The viewer's controls are plain code, tested without a window.
   add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp)
   target_include_directories(valgus_tests PRIVATE src tests)
@@ -116,6 +139,10 @@ if(VALGUS_TESTS)
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
   target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG GTest::gtest_main)
+  # The installed package, used from outside the tree (tests/install/).
+  add_test(NAME InstalledPackage.CMakeAndPkgConfig
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check-install.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
   # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
   # where Xvfb, xdotool or ImageMagick is missing.

@@ -37,5 +37,15 @@ bench:
 	@cmake --build $(BUILD) -j $(JOBS)
 	bash bench/run.sh $(BUILD)
 
+# make install PREFIX=/opt/valgus (default /usr/local): the command, libvalgus
+# (static and shared), headers, CMake package and pkg-config file.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# make package: build/valgus_<version>_<arch>.deb (CPack); scripts/check-package.sh tests it.
+package: build
+	cd $(BUILD) && cpack -G DEB
+
 clean:
 	rm -rf $(BUILD) build-asan out

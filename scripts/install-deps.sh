@@ -15,7 +15,13 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   # fuzzing and the sanitizer build (make fuzz, .ci/run)
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
+  # make package (CPack's DEB generator runs dpkg-shlibdeps)
+  dpkg-dev
 )
+if [[ "${1:-}" == "--package-check" ]]; then
+  # scripts/check-package.sh: a clean Debian 12 root to install the .deb in.
+  packages+=(debootstrap)
+fi
 if [[ "${1:-}" == "--bench" ]]; then
   # The llvmpipe reference renderer and the plots of docs/performance.md.
   packages+=(libegl-dev libgles-dev libgl-dev libgl1-mesa-dri libgbm-dev gnuplot-nox povray)
