@@ -31,8 +31,12 @@ set(CPACK_PACKAGE_CONTACT "valgus maintainers <valgus@localhost>")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # dpkg-shlibdeps finds the run-time libraries (assimp, OpenEXR, TBB, ...);
-# the headers need GLM, which has no library to find.
+# the headers need GLM, which has no library to find, and `color diagram`
+# its font. Linking the static library needs the -dev packages of its
+# dependencies: recommended, not required, for whoever only runs valgus.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev, fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+    "libassimp-dev, nlohmann-json3-dev, libpng-dev, libjpeg62-turbo-dev, libopenexr-dev, libtbb-dev, libfreetype-dev, libembree-dev, pkg-config")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

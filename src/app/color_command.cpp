@@ -260,7 +260,7 @@ void add_spectrum(CLI::App& color) {
       ->capture_default_str();
   cmd->add_option("--column", args->column,
                   "which spectrum of a multi-column CSV: a header name, or the CSV column number "
-                  "(2 = first after the wavelength)");
+                  "(2 = first after the wavelength; default: the file's only one)");
   cmd->add_option("--scale", args->scale,
                   "multiply the values (0.01 for percent; default: 1, or 0.01 with a warning for a "
                   "reflectance whose values reach 1.5-100)")

@@ -309,7 +309,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "image file: .png (8-bit sRGB), .ppm, .exr (linear float); - for stdout with --format "
                   "(default: <input stem>.png)");
-  cmd->add_option("--format", args->format, "image format for -o -: png, ppm or exr")
+  cmd->add_option("--format", args->format, "image format for -o -: png, ppm or exr (no default: required with -o -)")
       ->check(CLI::IsMember({"png", "ppm", "exr"}));
   cmd->add_option("--crease", args->crease_deg,
                   "computed normals stay hard at edges sharper than this many degrees (0 flat, 180 smooth)")
@@ -320,14 +320,14 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--orbit", args->orbit,
                   "model file: the default view from azimuth,elevation in degrees (default 35,25: a three-quarter "
                   "view from above)");
-  cmd->add_option("--eye", args->eye, "camera position X,Y,Z (overrides the scene or file)");
-  cmd->add_option("--target", args->target, "point the camera looks at X,Y,Z");
-  cmd->add_option("--up", args->up, "camera up vector X,Y,Z");
-  cmd->add_option("--fov", args->fov, "vertical field of view in degrees")->check(CLI::Range(0.01, 179.0));
-  cmd->add_option("--width", args->width, "image width, overrides the scene")->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args->height, "image height, overrides the scene")->check(CLI::Range(1, 16384));
+  cmd->add_option("--eye", args->eye, "camera position X,Y,Z (default: the scene's or file's, or the default view)");
+  cmd->add_option("--target", args->target, "point the camera looks at X,Y,Z (default: as --eye)");
+  cmd->add_option("--up", args->up, "camera up vector X,Y,Z (default: as --eye; 0,1,0 for the default view)");
+  cmd->add_option("--fov", args->fov, "vertical field of view in degrees (default: the scene's or file's; 45 for the default view)")->check(CLI::Range(0.01, 179.0));
+  cmd->add_option("--width", args->width, "image width, overrides the scene (default: the scene's; 800 for a model file)")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args->height, "image height, overrides the scene (default: the scene's; 600 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
+  cmd->add_option("--repeat", args->repeat, "render N frames after loading once (default 1)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
   cmd->add_option("--frames", args->frames,
@@ -344,7 +344,7 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::Range(0, kMaxTraceDepth));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no \"wrote ...\" line");
   cmd->add_option("--timeout", args->timeout_s,
-                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3; default: no limit)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-memory", args->max_memory,
                   "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "

@@ -148,6 +148,7 @@ class Checker {
       : path_(path), container_(container), root_(root), options_(options) {}
 
   void run() {
+    check_extensions();
     load_buffers();
     check_images();
     check_views();
@@ -168,6 +169,20 @@ class Checker {
     std::size_t offset, count, element, component;
     bool is_unsigned_index;
   };
+
+  // The glTF extensions valgus reads (assimp maps them and so do we).
+  static bool supported(const std::string& name) { return name == "KHR_lights_punctual"; }
+
+  // glTF 2.0 §3.12: a loader must refuse a file whose required extension it
+  // does not support; an extension merely used may be ignored, and is, with
+  // one line on stderr for each.
+  void check_extensions() const {
+    for (const json::Node& e : array("extensionsRequired"))
+      if (!supported(e.string()))
+        e.fail(e.string() + " is required by the file but not supported (valgus supports KHR_lights_punctual)");
+    for (const json::Node& e : array("extensionsUsed"))
+      if (!supported(e.string())) std::fprintf(stderr, "valgus: %s: ignoring %s\n", path_.c_str(), e.string().c_str());
+  }
 
   std::vector<json::Node> array(const char* key) const {
     auto n = root_.member(key);

@@ -182,6 +182,30 @@ TEST(FirstUse, Messages) {
   EXPECT_FALSE(fs::exists(dir / "tri.png"));
 }
 
+// glTF 2.0 §3.12: an extension the file only uses is ignored with one line;
+// one it requires that valgus does not support is an error (no image).
+TEST(FirstUse, GltfExtensions) {
+  const fs::path dir = testing::temp_dir("first-use-gltf-ext");
+  fs::copy_file(testing::source_path("tests/data/cli/square.bin"), dir / "square.bin");
+  std::string gltf = testing::read_bytes(testing::source_path("tests/data/cli/square.gltf"));
+  const std::size_t brace = gltf.find('{');
+  testing::write_bytes(dir / "used.gltf", gltf.substr(0, brace + 1) +
+                                              R"("extensionsUsed": ["KHR_materials_clearcoat", "KHR_lights_punctual"],)" +
+                                              gltf.substr(brace + 1));
+  const auto used = run_render(dir, "used.gltf -o used.png");
+  EXPECT_EQ(used.status, 0) << used.err;
+  EXPECT_EQ(used.err, "valgus: used.gltf: ignoring KHR_materials_clearcoat\n");
+  testing::write_bytes(dir / "required.gltf",
+                       gltf.substr(0, brace + 1) +
+                           R"("extensionsUsed": ["KHR_draco_mesh_compression"], "extensionsRequired": ["KHR_draco_mesh_compression"],)" +
+                           gltf.substr(brace + 1));
+  const auto required = run_render(dir, "required.gltf -o required.png");
+  EXPECT_EQ(required.status, 1);
+  EXPECT_NE(required.err.find("KHR_draco_mesh_compression is required by the file but not supported"), std::string::npos)
+      << required.err;
+  EXPECT_FALSE(fs::exists(dir / "required.png"));
+}
+
 // "-" reads the scene from stdin; "-o -" writes the image to stdout in the
 // --format given: a PPM of the same pixels as the PNG.
 TEST(FirstUse, StdinAndStdout) {
