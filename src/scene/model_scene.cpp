@@ -11,7 +11,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <numbers>
 #include <utility>
 
 namespace valgus {
@@ -82,7 +85,8 @@ constexpr RigLight kRig[] = {
     {{0.3f, 1.0f, -1.2f}, 0.30f},   // rim: above and behind, lights the silhouette
 };
 
-std::vector<Light> camera_rig(const Camera& c) {
+// `unit`: pi for glTF's metallic-roughness materials (see below), else 1.
+std::vector<Light> camera_rig(const Camera& c, float unit) {
   const glm::vec3 back = glm::normalize(c.eye - c.target);
   const glm::vec3 right = glm::normalize(glm::cross(c.up, back));
   const glm::vec3 up = glm::cross(back, right);
@@ -92,7 +96,7 @@ std::vector<Light> camera_rig(const Camera& c) {
     l.type = LightType::directional;
     const glm::vec3 t = glm::normalize(r.towards);
     l.direction = -glm::normalize(t.x * right + t.y * up + t.z * back);  // the way the light travels
-    l.color = glm::vec3(r.intensity);
+    l.color = glm::vec3(r.intensity * unit);
     lights.push_back(l);
   }
   return lights;
@@ -122,7 +126,6 @@ Scene load_model_scene(const std::string& path, const LoadOptions& options, cons
   Scene scene;
   scene.width = view.width;
   scene.height = view.height;
-  scene.ambient = glm::vec3(kAmbient);
   const Sphere sphere = bounding_sphere(file.mesh.positions);
   if (view.camera && *view.camera >= static_cast<int>(file.cameras.size()))
     throw Error(path + ": --camera " + std::to_string(*view.camera) + ": the file has " +
@@ -137,7 +140,25 @@ Scene load_model_scene(const std::string& path, const LoadOptions& options, cons
   apply_camera_overrides(scene.camera, view);
   if (view.eye || view.target) fit_clip_planes(scene.camera, sphere);
   scene.materials = file.materials;
-  scene.lights = file.lights.empty() ? camera_rig(scene.camera) : file.lights;
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const bool gltf = ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";
+  if (!file.lights.empty()) {
+    // Lit by its own lights alone, as glTF viewers do: no ambient, no default lights.
+    scene.lights = file.lights;
+    scene.ambient = glm::vec3(0);
+  } else {
+    scene.ambient = glm::vec3(kAmbient);
+    // glTF materials are metallic-roughness (f = base / pi): pi lux shows a
+    // white Lambertian surface as a Phong k_d shows under L = 1.
+    scene.lights = camera_rig(scene.camera, gltf ? std::numbers::pi_v<float> : 1.0f);
+    if (gltf) {
+      static std::once_flag said;
+      std::call_once(said, [&] {
+        std::fprintf(stderr, "valgus: %s has no lights: lit by the default key, fill and rim lights (pi lux x "
+                             "0.8, 0.25, 0.3) and ambient 0.1 (docs/scene-format.md)\n", path.c_str());
+      });
+    }
+  }
   Object object;
   object.shading = ShadingMode::phong;
   MaterialPlacement placement;
@@ -145,6 +166,14 @@ Scene load_model_scene(const std::string& path, const LoadOptions& options, cons
   const bool file_materials = !tm.empty();
   if (!file_materials || std::find(tm.begin(), tm.end(), kNoFileMaterial) != tm.end()) {
     placement.fallback = add_default_material(scene);
+    if (gltf) {
+      // glTF's default material: metallic-roughness, white, metallic and
+      // roughness 1 (the specification's defaults).
+      Material& m = scene.materials[placement.fallback];
+      m.model = ReflectionModel::gltf_pbr;
+      m.metallic = m.roughness = 1;
+      m.diffuse = m.base_color = m.ambient = glm::vec3(1);
+    }
   }
   object.material = file_materials ? tm[0] : placement.fallback;
   scene.meshes.push_back(scene_mesh(std::move(file), {NormalWeighting::unit, options.crease_deg},

@@ -194,7 +194,8 @@ TEST(FirstUse, GltfExtensions) {
                                               gltf.substr(brace + 1));
   const auto used = run_render(dir, "used.gltf -o used.png");
   EXPECT_EQ(used.status, 0) << used.err;
-  EXPECT_EQ(used.err, "valgus: used.gltf: ignoring KHR_materials_clearcoat\n");
+  EXPECT_NE(used.err.find("valgus: used.gltf: ignoring KHR_materials_clearcoat\n"), std::string::npos) << used.err;
+  EXPECT_EQ(used.err.find("KHR_lights_punctual"), std::string::npos) << used.err;
   testing::write_bytes(dir / "required.gltf",
                        gltf.substr(0, brace + 1) +
                            R"("extensionsUsed": ["KHR_draco_mesh_compression"], "extensionsRequired": ["KHR_draco_mesh_compression"],)" +

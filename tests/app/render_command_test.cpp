@@ -64,7 +64,9 @@ void render_ok(const fs::path& dir, const std::string& args, const std::string& 
 // in every channel. Outside: the black background.
 constexpr double kSquareLinear = 0.1 + 0.8 * (0.8 * 0.577350 + 0.25 * 0.617213);
 
-void expect_framed_square(const Image& image, int width, int height) {
+// `inside_value` and `tolerance` (in codes): glTF files differ (below).
+void expect_framed_square(const Image& image, int width, int height, double inside_value = kSquareLinear,
+                          int tolerance = 0) {
   ASSERT_EQ(image.width, width);
   ASSERT_EQ(image.height, height);
   const double half = height / 2.0 * std::cos(glm::radians(22.5)) / (1.05 * std::sqrt(2.0));
@@ -73,11 +75,11 @@ void expect_framed_square(const Image& image, int width, int height) {
     for (int x = 0; x < width; ++x) {
       const bool inside = std::abs(x + 0.5 - width / 2.0) < half && std::abs(y + 0.5 - height / 2.0) < half;
       covered += inside;
-      for (int c = 0; c < 3; ++c) wrong += code_in(image, x, y, c) != (inside ? code(kSquareLinear) : 0);
+      for (int c = 0; c < 3; ++c) wrong += std::abs(code_in(image, x, y, c) - (inside ? code(inside_value) : 0)) > tolerance;
     }
   EXPECT_EQ(wrong, 0) << "channel values differing from the hand-worked image (" << covered << " pixels covered)";
   EXPECT_GT(covered, 0);
-  EXPECT_EQ(code_in(image, width / 2, height / 2, 1), code(kSquareLinear)) << "centre pixel";
+  EXPECT_NEAR(code_in(image, width / 2, height / 2, 1), code(inside_value), tolerance) << "centre pixel";
 }
 
 // ---- each model format rendered directly ---------------------------------
@@ -86,9 +88,26 @@ class AppRenderModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(AppRenderModel, SquareFramedAndLit) {
   const fs::path dir = testing::temp_dir("render-model-" + GetParam());
-  render_ok(dir, shell_quote(fixture("square." + GetParam())) + " --orbit 0,0 -o out.png");
+  const bool gltf = GetParam() == "gltf" || GetParam() == "glb";
+  const auto r = run_render(dir, shell_quote(fixture("square." + GetParam())) + " --orbit 0,0 -o out.png");
+  ASSERT_EQ(r.status, 0) << r.err;
   // The model scene's default size is 800 x 600.
-  expect_framed_square(read_png((dir / "out.png").string()), 800, 600);
+  if (!gltf) {
+    EXPECT_EQ(r.err, "");
+    expect_framed_square(read_png((dir / "out.png").string()), 800, 600);
+    return;
+  }
+  // glTF without lights says so once, and without a material it gets
+  // glTF's default (gltf-pbr: white, metallic 1, roughness 1) under the
+  // default lights in pi lux units. With alpha = 1, D = 1/pi and
+  // V = 0.5 / (n.l + n.v) (docs/shading.md), F = 1 for a white metal: each
+  // light gives E (1/pi) 0.5 n.l / (n.l + n.v) with E = pi L, so the key
+  // (L 0.8, n.l 0.577350) and fill (L 0.25, n.l 0.617213) give, with 0.1
+  // ambient, 0.294 at the centre (n.v = 1) and 0.302 at the corners
+  // (n.v = 0.94): codes 148 to 149.
+  EXPECT_NE(r.err.find("has no lights: lit by the default key, fill and rim lights"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "said more than once: " << r.err;
+  expect_framed_square(read_png((dir / "out.png").string()), 800, 600, 0.298, 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderModel, ::testing::Values("obj", "ply", "stl", "gltf", "glb"));
@@ -97,6 +116,27 @@ TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
   const fs::path dir = testing::temp_dir("render-default-name");
   render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 80 --height 60");
   expect_framed_square(read_png((dir / "square.png").string()), 80, 60);
+}
+
+// ---- --exposure / --tonemap -----------------------------------------------
+
+TEST(AppRenderCommand, ExposureScalesBeforeEncoding) {
+  const fs::path dir = testing::temp_dir("render-exposure");
+  // The square's kSquareLinear (0.5929) at -1 EV is halved; at -2 EV with
+  // Khronos PBR Neutral, a quarter (0.1482) - 0.04 (the operator's offset,
+  // all channels above 0.08).
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 80 --height 60 --exposure -1 -o half.png");
+  expect_framed_square(read_png((dir / "half.png").string()), 80, 60, kSquareLinear / 2);
+  render_ok(dir, shell_quote(fixture("square.obj")) +
+                     " --orbit 0,0 --width 80 --height 60 --exposure -2 --tonemap khronos-neutral -o neutral.png");
+  expect_framed_square(read_png((dir / "neutral.png").string()), 80, 60, kSquareLinear / 4 - 0.04);
+}
+
+TEST(AppRenderCommand, UnknownTonemapIsAUsageError) {
+  const fs::path dir = testing::temp_dir("render-tonemap-bad");
+  const auto r = run_render(dir, shell_quote(fixture("square.obj")) + " --tonemap reinhard -o out.png");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
 // ---- --width / --height ---------------------------------------------------
