@@ -74,12 +74,17 @@ class ObjectParser {
       : defaults_(defaults), materials_(materials), base_dir_(base_dir), options_(options), scene_(scene) {}
 
   void parse(const json::Node& node) {
-    const json::Object obj(node, {"mesh", "material", "shading", "normals", "translate", "rotate", "scale"});
+    const json::Object obj(node, {"mesh", "material", "shading", "normals", "crease", "translate", "rotate", "scale"});
     Object object;
     object.shading = defaults_.shading;
-    NormalWeighting weighting = defaults_.normals;
+    NormalRecipe weighting{defaults_.normals, defaults_.crease_deg};
     if (auto n = obj.get("shading")) object.shading = scene_values::shading_mode(*n);
-    if (auto n = obj.get("normals")) weighting = scene_values::normal_weighting(*n);
+    if (auto n = obj.get("normals")) weighting.weighting = scene_values::normal_weighting(*n);
+    if (auto n = obj.get("crease")) {
+      weighting.crease_deg = n->number();
+      if (!(weighting.crease_deg >= 0 && weighting.crease_deg <= 180))
+        n->fail("must be an angle from 0 to 180 degrees, got " + std::to_string(weighting.crease_deg));
+    }
     glm::vec3 translate(0), rotate(0), scale(1);
     if (auto n = obj.get("translate")) translate = n->vec3();
     if (auto n = obj.get("rotate")) rotate = n->vec3("[rx, ry, rz] in degrees");
@@ -147,7 +152,7 @@ class ObjectParser {
     return canonical.string();
   }
 
-  std::uint32_t file_mesh(const json::Node& node, NormalWeighting weighting, bool object_has_material,
+  std::uint32_t file_mesh(const json::Node& node, const NormalRecipe& weighting, bool object_has_material,
                           bool mirrored) {
     const fs::path path = base_dir_ / node.string();
     const std::string key = file_key(path);
@@ -164,7 +169,7 @@ class ObjectParser {
     LoadedFile& file = it->second;
     const bool file_materials = !object_has_material && !file.data.mesh.triangle_material.empty();
     // Objects share a mesh when they would build the same one.
-    const int normals = file.data.mesh.normals.empty() ? static_cast<int>(weighting) : -1;
+    const NormalRecipe normals = file.data.mesh.normals.empty() ? weighting : NormalRecipe{};
     const auto mesh_key = std::make_tuple(key, normals, file_materials, mirrored);
     if (auto found = meshes_.find(mesh_key); found != meshes_.end()) return found->second;
 
@@ -195,7 +200,7 @@ class ObjectParser {
   std::optional<std::uint32_t> default_material_;
   std::map<std::string, LoadedFile> files_;
   std::map<std::string, int> uses_left_;
-  std::map<std::tuple<std::string, int, bool, bool>, std::uint32_t> meshes_;
+  std::map<std::tuple<std::string, NormalRecipe, bool, bool>, std::uint32_t> meshes_;
 };
 
 }  // namespace

@@ -6,7 +6,7 @@
 
 namespace valgus {
 
-Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacement* placement, bool mirrored) {
+Mesh scene_mesh(MeshFile file, const NormalRecipe& normals, const MaterialPlacement* placement, bool mirrored) {
   Mesh mesh;
   mesh.positions = std::move(file.mesh.positions);
   mesh.triangles = std::move(file.mesh.triangles);
@@ -14,20 +14,9 @@ Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacemen
   mesh.uv1 = std::move(file.mesh.uv1);
   mesh.colors = std::move(file.mesh.colors);
   mesh.tangents = std::move(file.mesh.tangents);
-  if (file.mesh.normals.empty() && (!mesh.uv0.empty() || !mesh.uv1.empty() || !mesh.colors.empty())) {
-    // Corners split only by their UVs or colours (seams) are one point of
-    // the surface: the normal is computed over all faces at that position,
-    // so that it stays smooth across the seam.
-    const std::vector<std::uint32_t> ids = identical_position_ids(mesh.positions);
-    Mesh joined;
-    joined.positions = mesh.positions;
-    joined.triangles.reserve(mesh.triangles.size());
-    for (const glm::uvec3& t : mesh.triangles) joined.triangles.emplace_back(ids[t[0]], ids[t[1]], ids[t[2]]);
-    compute_vertex_normals(joined, weighting);
-    mesh.normals.resize(mesh.positions.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) mesh.normals[i] = joined.normals[ids[i]];
-  } else if (file.mesh.normals.empty()) {
-    compute_vertex_normals(mesh, weighting);
+  if (file.mesh.normals.empty()) {
+    // Faces are gathered by position, so UV or colour seams do not crease.
+    compute_crease_normals(mesh, normals.weighting, normals.crease_deg);
   } else {
     mesh.normals = std::move(file.mesh.normals);
   }

@@ -14,13 +14,20 @@ struct MaterialPlacement {
   std::uint32_t fallback = 0;
 };
 
+// How normals are computed when the file has none (the file's win).
+struct NormalRecipe {
+  NormalWeighting weighting = NormalWeighting::unit;
+  double crease_deg = LoadOptions::kDefaultCreaseDeg;
+  auto operator<=>(const NormalRecipe&) const = default;
+};
+
 // `placement` null: the object's material covers the whole mesh (no
-// triangle_material). `weighting` applies only when the file has no normals.
+// triangle_material). `normals` applies only when the file has no normals.
 // `mirrored`: the object's matrix has det < 0, which would turn its
 // counter-clockwise faces clockwise; the triangles are wound the other way
 // to compensate (normals, computed before, still point out of the surface).
 // Takes the file by value: pass it moved when no other object needs it.
-Mesh scene_mesh(MeshFile file, NormalWeighting weighting, const MaterialPlacement* placement,
+Mesh scene_mesh(MeshFile file, const NormalRecipe& normals, const MaterialPlacement* placement,
                 bool mirrored);
 
 // Appends the file's textures to scene.textures and returns its materials'

@@ -49,6 +49,7 @@ Scene parse_scene(const std::string& json_text, const std::string& origin, const
   if (auto n = top.get("ambient")) scene.ambient = scene_values::color(*n);
 
   scene_parts::ObjectDefaults defaults;
+  defaults.crease_deg = options.crease_deg;
   if (auto n = top.get("shading")) defaults.shading = scene_values::shading_mode(*n);
   if (auto n = top.get("normals")) defaults.normals = scene_values::normal_weighting(*n);
 

@@ -24,6 +24,7 @@ Material parse_material(const json::Node& node, const std::string& name);
 struct ObjectDefaults {
   ShadingMode shading = ShadingMode::gouraud;
   NormalWeighting normals = NormalWeighting::unit;
+  double crease_deg = LoadOptions::kDefaultCreaseDeg;  // --crease
 };
 
 // Appends the "objects" array to `scene` (meshes, and materials that come

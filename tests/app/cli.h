@@ -58,11 +58,14 @@ struct RenderRun {
   std::string out, err;
 };
 
+// `quiet` adds --quiet, so that a success leaves stderr empty (without it
+// render prints one "wrote ..." line).
 inline RenderRun run_render(const std::filesystem::path& cwd, const std::string& args,
-                            const std::string& setup = "true") {
+                            const std::string& setup = "true", bool quiet = true) {
   const std::string err_file = cwd.string() + ".stderr";
   const CommandResult r = run_shell("cd " + shell_quote(cwd.string()) + " && " + setup + " && timeout 20 " +
-                                    std::string(VALGUS_BINARY) + " render " + args + " 2>" + shell_quote(err_file));
+                                    std::string(VALGUS_BINARY) + " render " + (quiet ? "--quiet " : "") + args +
+                                    " 2>" + shell_quote(err_file));
   RenderRun run{r.status, r.output, read_bytes(err_file)};
   std::filesystem::remove(err_file);
   return run;

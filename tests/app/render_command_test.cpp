@@ -2,7 +2,7 @@
 // rendered directly, --width/--height, --repeat with --stats-json, the PPM and
 // EXR writers, degenerate triangles, and the permissions of the output file.
 // Expected pixels are worked out here from the documented conventions
-// (docs/scene-format.md: the camera that frames a model, the head light, the
+// (docs/scene-format.md: the camera that frames a model, the default lights, the
 // default material) and the IEC 61966-2-1 curve, not taken from earlier runs.
 #include "app/cli.h"
 
@@ -48,20 +48,28 @@ void render_ok(const fs::path& dir, const std::string& args, const std::string& 
   EXPECT_EQ(r.err, "");
 }
 
-// The square fixture (2 x 2 in z = 0, facing +z) rendered as a model scene,
-// worked out by hand. Its bounds have centre 0 and bounding-sphere radius
-// r = sqrt(2); the camera sits at distance d = 1.1 r / sin(22.5 deg) with
-// fov_y 45, so at z = 0 the image's half-height spans d tan(22.5 deg) =
-// 1.1 r / cos(22.5 deg) world units: the square's half side of 1 unit is
-// (H / 2) cos(22.5 deg) / (1.1 sqrt 2) pixels about the image centre. Inside,
-// the head light shines along the normal (n.l = 1) on the default material
-// (k_a = 1, k_d = 0.8, k_s = 0) under ambient 0.1: I = 0.1 + 0.8 = 0.9 in
-// every channel. Outside: the black background.
-// `inside` and `tolerance` (in codes): glTF files differ (below).
-void expect_framed_square(const Image& image, int width, int height, double inside_value = 0.9, int tolerance = 0) {
+// The square fixture (2 x 2 in z = 0, facing +z) rendered as a model scene
+// seen head-on (--orbit 0,0), worked out by hand. Its bounds have centre 0
+// and bounding-sphere radius r = sqrt(2); for aspect >= 1 the vertical
+// half-angle 22.5 deg is the narrower, so the camera sits at distance
+// d = 1.05 r / sin(22.5 deg) and at z = 0 the image's half-height spans
+// d tan(22.5 deg) = 1.05 r / cos(22.5 deg) world units: the square's half
+// side of 1 unit is (H / 2) cos(22.5 deg) / (1.05 sqrt 2) pixels about the
+// image centre. Inside, the default lights (docs/scene-format.md) reach the
+// normal n = +z, which is the camera's "back" axis: the key light from
+// (-1, 1, 1)/sqrt 3 gives n.l = 0.577350 at 0.8, the fill from
+// (1, -0.2, 0.8)/1.296148 gives 0.617213 at 0.25, the rim (from behind)
+// nothing. On the default material (k_a = 1, k_d = 0.8, k_s = 0) under
+// ambient 0.1: I = 0.1 + 0.8 (0.8 * 0.577350 + 0.25 * 0.617213) = 0.592947
+// in every channel. Outside: the black background.
+constexpr double kSquareLinear = 0.1 + 0.8 * (0.8 * 0.577350 + 0.25 * 0.617213);
+
+// `inside_value` and `tolerance` (in codes): glTF files differ (below).
+void expect_framed_square(const Image& image, int width, int height, double inside_value = kSquareLinear,
+                          int tolerance = 0) {
   ASSERT_EQ(image.width, width);
   ASSERT_EQ(image.height, height);
-  const double half = height / 2.0 * std::cos(glm::radians(22.5)) / (1.1 * std::sqrt(2.0));
+  const double half = height / 2.0 * std::cos(glm::radians(22.5)) / (1.05 * std::sqrt(2.0));
   int covered = 0, wrong = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -81,10 +89,9 @@ class AppRenderModel : public ::testing::TestWithParam<std::string> {};
 TEST_P(AppRenderModel, SquareFramedAndLit) {
   const fs::path dir = testing::temp_dir("render-model-" + GetParam());
   const bool gltf = GetParam() == "gltf" || GetParam() == "glb";
-  const auto r = run_render(dir, shell_quote(fixture("square." + GetParam())) + " -o out.png");
+  const auto r = run_render(dir, shell_quote(fixture("square." + GetParam())) + " --orbit 0,0 -o out.png");
   ASSERT_EQ(r.status, 0) << r.err;
-  // The model scene's default size is 800 x 600: the square covers pixels
-  // 222..577 by 122..477 (356 x 356).
+  // The model scene's default size is 800 x 600.
   if (!gltf) {
     EXPECT_EQ(r.err, "");
     expect_framed_square(read_png((dir / "out.png").string()), 800, 600);
@@ -92,20 +99,22 @@ TEST_P(AppRenderModel, SquareFramedAndLit) {
   }
   // glTF without lights says so once, and without a material it gets
   // glTF's default (gltf-pbr: white, metallic 1, roughness 1) under the
-  // head light of pi lux. With alpha = 1, D = 1/pi and V = 0.5 / (n.l + n.v)
-  // (docs/shading.md), F = 1 for a white metal, n.l = 1: I = pi (1/pi)
-  // 0.5 / (1 + n.v) + 0.1 ambient, from 0.35 at the centre (n.v = 1) to
-  // 0.354 at the corners: codes 160 and 161.
-  EXPECT_NE(r.err.find("has no lights: lit by the default head light"), std::string::npos) << r.err;
+  // default lights in pi lux units. With alpha = 1, D = 1/pi and
+  // V = 0.5 / (n.l + n.v) (docs/shading.md), F = 1 for a white metal: each
+  // light gives E (1/pi) 0.5 n.l / (n.l + n.v) with E = pi L, so the key
+  // (L 0.8, n.l 0.577350) and fill (L 0.25, n.l 0.617213) give, with 0.1
+  // ambient, 0.294 at the centre (n.v = 1) and 0.302 at the corners
+  // (n.v = 0.94): codes 148 to 149.
+  EXPECT_NE(r.err.find("has no lights: lit by the default key, fill and rim lights"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "said more than once: " << r.err;
-  expect_framed_square(read_png((dir / "out.png").string()), 800, 600, 0.352, 1);
+  expect_framed_square(read_png((dir / "out.png").string()), 800, 600, 0.298, 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderModel, ::testing::Values("obj", "ply", "stl", "gltf", "glb"));
 
 TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
   const fs::path dir = testing::temp_dir("render-default-name");
-  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 80 --height 60");
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 80 --height 60");
   expect_framed_square(read_png((dir / "square.png").string()), 80, 60);
 }
 
@@ -113,13 +122,14 @@ TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
 
 TEST(AppRenderCommand, ExposureScalesBeforeEncoding) {
   const fs::path dir = testing::temp_dir("render-exposure");
-  // The square's 0.9 at -1 EV is 0.45; at -2 EV with Khronos PBR Neutral,
-  // 0.225 - 0.04 (the operator's offset, all channels above 0.08) = 0.185.
-  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 80 --height 60 --exposure -1 -o half.png");
-  expect_framed_square(read_png((dir / "half.png").string()), 80, 60, 0.45);
+  // The square's kSquareLinear (0.5929) at -1 EV is halved; at -2 EV with
+  // Khronos PBR Neutral, a quarter (0.1482) - 0.04 (the operator's offset,
+  // all channels above 0.08).
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 80 --height 60 --exposure -1 -o half.png");
+  expect_framed_square(read_png((dir / "half.png").string()), 80, 60, kSquareLinear / 2);
   render_ok(dir, shell_quote(fixture("square.obj")) +
-                     " --width 80 --height 60 --exposure -2 --tonemap khronos-neutral -o neutral.png");
-  expect_framed_square(read_png((dir / "neutral.png").string()), 80, 60, 0.185);
+                     " --orbit 0,0 --width 80 --height 60 --exposure -2 --tonemap khronos-neutral -o neutral.png");
+  expect_framed_square(read_png((dir / "neutral.png").string()), 80, 60, kSquareLinear / 4 - 0.04);
 }
 
 TEST(AppRenderCommand, UnknownTonemapIsAUsageError) {
@@ -133,8 +143,8 @@ TEST(AppRenderCommand, UnknownTonemapIsAUsageError) {
 
 TEST(AppRenderCommand, WidthAndHeightOverrideTheModelScene) {
   const fs::path dir = testing::temp_dir("render-override-model");
-  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 200 --height 100 -o out.png");
-  // Aspect 2: the square stays square (60 x 60 pixels about (100, 50)).
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --orbit 0,0 --width 200 --height 100 -o out.png");
+  // Aspect 2: the square stays square about (100, 50).
   expect_framed_square(read_png((dir / "out.png").string()), 200, 100);
 }
 
@@ -334,7 +344,7 @@ TEST(AppRenderOutputFormat, ExrFloatAndHalf) {
 
 TEST(AppRenderOutputFormat, ExtensionCaseDoesNotMatter) {
   const fs::path dir = testing::temp_dir("render-upper-ext");
-  render_ok(dir, shell_quote(fixture("square.stl")) + " --width 40 --height 30 -o OUT.PNG");
+  render_ok(dir, shell_quote(fixture("square.stl")) + " --orbit 0,0 --width 40 --height 30 -o OUT.PNG");
   expect_framed_square(read_png((dir / "OUT.PNG").string()), 40, 30);
 }
 
@@ -354,7 +364,7 @@ TEST(AppRenderOutputFile, PermissionsFollowTheUmask) {
 TEST(AppRenderOutputFile, ReplacesAnExistingFileAndLeavesNoTemporary) {
   const fs::path dir = testing::temp_dir("render-replace");
   testing::write_bytes(dir / "out.png", "not a picture");
-  render_ok(dir, shell_quote(fixture("square.ply")) + " --width 40 --height 30 -o out.png");
+  render_ok(dir, shell_quote(fixture("square.ply")) + " --orbit 0,0 --width 40 --height 30 -o out.png");
   expect_framed_square(read_png((dir / "out.png").string()), 40, 30);
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());

@@ -256,10 +256,11 @@ const char* kTwoFaces =
     R"({"positions": [[0,0,0],[3,0,0],[0,1,0],[0,0,1],[0,1,1]], "triangles": [[0,1,2],[0,3,4]]})";
 
 TEST(SceneParser, NormalsWeightingPerSceneAndObject) {
+  // crease 180: smooth across the faces' 90° edge, so the weighting shows.
   const std::string text = std::string(R"({"normals": "area", "objects": [
-      {"mesh": )") + kTwoFaces + R"(},
-      {"mesh": )" + kTwoFaces + R"(, "normals": "angle"},
-      {"mesh": )" + kTwoFaces + R"(, "normals": "unit"}]})";
+      {"crease": 180, "mesh": )") + kTwoFaces + R"(},
+      {"crease": 180, "mesh": )" + kTwoFaces + R"(, "normals": "angle"},
+      {"crease": 180, "mesh": )" + kTwoFaces + R"(, "normals": "unit"}]})";
   const Scene s = parse_scene(text, "s.json");
   ASSERT_EQ(s.meshes.size(), 3u);
   expect_vec(s.meshes[s.objects[0].mesh].normals[0], glm::vec3(-1, 0, 3) / std::sqrt(10.0f));
@@ -268,8 +269,31 @@ TEST(SceneParser, NormalsWeightingPerSceneAndObject) {
 }
 
 TEST(SceneParser, DefaultWeightingIsUnit) {
-  const Scene s = parse_scene(std::string(R"({"objects": [{"mesh": )") + kTwoFaces + "}]}", "s.json");
+  const Scene s =
+      parse_scene(std::string(R"({"objects": [{"crease": 180, "mesh": )") + kTwoFaces + "}]}", "s.json");
   expect_vec(s.meshes[0].normals[0], glm::vec3(-1, 0, 1) / std::sqrt(2.0f));
+}
+
+// The two faces meet at 90°: sharper than the default crease of 40°, so the
+// shared vertices are split and each face keeps its own normal, (-1, 0, 0)
+// and (0, 0, 1); "crease" per object changes that, and is checked.
+TEST(SceneParser, CreaseAngleKeepsSharpEdgesHard) {
+  const Scene s = parse_scene(std::string(R"({"objects": [{"mesh": )") + kTwoFaces + "}]}", "s.json");
+  const Mesh& m = s.meshes[0];
+  for (const glm::uvec3& t : m.triangles) {
+    const glm::vec3 face = glm::normalize(glm::cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]));
+    for (int k = 0; k < 3; ++k) expect_vec(m.normals[t[k]], face);
+  }
+  EXPECT_EQ(m.positions.size(), 6u);  // the corner both faces share was split
+  LoadOptions smooth;
+  smooth.crease_deg = 180;
+  const Scene t = parse_scene(std::string(R"({"objects": [{"mesh": )") + kTwoFaces + "}]}", "s.json", smooth);
+  expect_vec(t.meshes[0].normals[0], glm::vec3(-1, 0, 1) / std::sqrt(2.0f));
+  for (const char* bad : {"-1", "181", "\"sharp\""})
+    EXPECT_THROW(parse_scene(std::string(R"({"objects": [{"crease": )") + bad + R"(, "mesh": )" + kTwoFaces + "}]}",
+                             "s.json"),
+                 Error)
+        << bad;
 }
 
 TEST(SceneParser, SameMeshFileIsLoadedOnce) {
