@@ -61,5 +61,6 @@ void compute_vertex_normals(Mesh& mesh, NormalWeighting weighting);
 // each of them, so that it is always drawn; degenerate triangles (two equal
 // corners) have no edges.
 void compute_edge_adjacency(Mesh& mesh);
+std::vector<MeshEdge> edge_adjacency(const Mesh& mesh);  // the same, returned
 
 }  // namespace valgus

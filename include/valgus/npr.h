@@ -61,6 +61,7 @@ struct ArtParams {
   glm::vec3 ink{0, 0, 0};
   glm::vec3 paper{1, 1, 1};
   float cell_px = 6;  // halftone: dot spacing in pixels
+  float scale = 4;    // hatching: texture repeats per world unit
 };
 
 struct NprStyle {
@@ -81,8 +82,9 @@ struct OutlineStyle {
   bool hidden_dashed = false;   // hidden edges as dashes (technical drawing)
   float dash_px = 6;            // dash and gap length on screen
   // A line survives the depth test when its eye depth is at most the
-  // surface's times (1 + depth_tolerance).
-  float depth_tolerance = 0.01f;
+  // surface's (pushed back by its depth slope over the line's reach) times
+  // (1 + depth_tolerance).
+  float depth_tolerance = 0.002f;
 };
 
 }  // namespace valgus

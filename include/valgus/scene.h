@@ -4,6 +4,7 @@
 // linear RGB, angles in degrees in files and radians nowhere in this struct
 // except where named *_rad.
 #include <valgus/mesh.h>
+#include <valgus/npr.h>
 #include <valgus/texture.h>
 
 #include <glm/glm.hpp>
@@ -24,6 +25,10 @@ struct Camera {
   float fov_y_deg = 45;  // vertical field of view
   float near = 0.1f;
   float far = 100;
+  // Orthographic projection (maps' top views): the image spans
+  // ortho_height world units vertically, fov_y unused. Rasterizer only.
+  bool orthographic = false;
+  float ortho_height = 2;
 };
 
 enum class LightType { directional, point, spot };
@@ -64,6 +69,9 @@ struct Material {
   glm::vec3 mirror{0, 0, 0};
   float transmission = 0;  // [0, 1]
   float ior = 1.5f;        // > 0
+  // Non-photorealistic model and art (valgus/npr.h); model none: the
+  // reflection model above.
+  NprStyle npr;
 };
 
 struct Object {
@@ -71,6 +79,7 @@ struct Object {
   std::uint32_t material = 0;  // index into Scene::materials (unless the mesh has per-triangle materials)
   ShadingMode shading = ShadingMode::gouraud;
   glm::mat4 model{1.0f};       // M = T * Rz * Ry * Rx * S
+  OutlineStyle outline;        // feature-edge lines drawn after visibility
 };
 
 // A camera that moves with the frame number (`render --frames A:B`;

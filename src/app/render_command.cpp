@@ -113,6 +113,8 @@ void run(const RenderArgs& args) {
   TraceStats rays;
   std::vector<double> ms;
   const bool ray = args.renderer == "ray";
+  if (ray && scene.camera.orthographic)
+    throw Error(args.input + ": camera.projection: \"orthographic\" is for the rasterizer only (not --renderer ray)");
   if (ray) {
     ms = trace_frames(args, scene, output, rays);
   } else if (linear) {

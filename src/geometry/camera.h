@@ -13,6 +13,10 @@ namespace valgus {
 inline glm::mat4 view_matrix(const Camera& c) { return glm::lookAt(c.eye, c.target, c.up); }
 
 inline glm::mat4 projection_matrix(const Camera& c, int width, int height) {
+  if (c.orthographic) {
+    const float half_h = 0.5f * c.ortho_height, half_w = half_h * float(width) / float(height);
+    return glm::ortho(-half_w, half_w, -half_h, half_h, c.near, c.far);
+  }
   return glm::perspective(glm::radians(c.fov_y_deg), float(width) / float(height), c.near, c.far);
 }
 

@@ -9,7 +9,7 @@
 
 namespace valgus {
 
-void compute_edge_adjacency(Mesh& mesh) {
+std::vector<MeshEdge> edge_adjacency(const Mesh& mesh) {
   const std::vector<std::uint32_t> id = identical_position_ids(mesh.positions);
   std::unordered_map<std::uint64_t, std::uint32_t> index;  // key -> edge
   index.reserve(mesh.triangles.size() * 3 / 2);
@@ -45,7 +45,9 @@ void compute_edge_adjacency(Mesh& mesh) {
       edges.push_back({{a, b}, {f, MeshEdge::kNoFace}});
     }
   }
-  mesh.edges = std::move(edges);
+  return edges;
 }
+
+void compute_edge_adjacency(Mesh& mesh) { mesh.edges = edge_adjacency(mesh); }
 
 }  // namespace valgus

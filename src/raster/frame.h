@@ -20,6 +20,7 @@ struct MaterialFrame {
   shading::SurfaceTerms terms;
   ReflectionModel model;
   bool double_sided;
+  const NprStyle* npr;  // nullptr: no non-photorealistic model or art
 };
 
 struct ObjectFrame {
@@ -41,6 +42,7 @@ struct Frame {
   std::vector<MaterialFrame> materials;
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;
+  bool stylised = false;  // some material has art or contours: stylise_tile runs
 
   // Vertex stage output, indexed by ObjectFrame::vertex_base + mesh index.
   // Each array exists only if some object's shading mode reads it (empty

@@ -4,6 +4,7 @@
 //   then shading of the visible pixels.
 #include <valgus/render.h>
 
+#include "raster/outline_pass.h"
 #include "raster/resolve.h"
 #include "raster/setup.h"
 #include "raster/tile.h"
@@ -31,6 +32,8 @@ struct Renderer::Impl {
   std::vector<VertexWork> vertex_work;
   std::vector<SetupChunk> chunks;
   tbb::enumerable_thread_specific<std::unique_ptr<TileBuffers>> tile_buffers;
+  OutlinePass outlines;
+  bool outlined = false;
 
   explicit Impl(RenderOptions o)
       : options(o), arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic) {}
@@ -87,6 +90,7 @@ struct Renderer::Impl {
       const TileRect rect = tile_rect(grid, tile);
       rasterize_tile(frame, chunks, tile, rect, *buffers);
       resolve_tile(frame, *buffers, rect, target);
+      if (outlined) outlines.store_depth(*buffers, rect);
     });
   }
 
@@ -104,8 +108,10 @@ void Renderer::Impl::render(const Scene& scene, Target& target, RenderStats* sta
   arena.execute([&] {
     vertex_stage(scene);
     setup_stage(grid);
+    outlined = outlines.begin(scene);
     raster_stage(grid, target);
   });
+  if (outlined) outlines.draw(scene, frame, target);
   if (stats) {
     *stats = {};
     stats->triangles_in = frame.triangle_count;

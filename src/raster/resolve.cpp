@@ -8,32 +8,14 @@
 
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
-#include "shading/batch.h"
+#include "raster/stylise.h"
+#include "raster/tile_interpolate.h"
+#include "shading/npr_batch.h"
 
 #include <algorithm>
 
 namespace valgus::raster {
 namespace {
-
-// Barycentric coordinates in the original triangle of the pixel (dx, dy)
-// from the tile's first pixel.
-inline glm::vec3 barycentrics(const TileEntry& entry, int dx, int dy) {
-  const BaryPlanes& p = entry.planes;
-  const float fx = float(dx), fy = float(dy);
-  const float q0 = p.c[0] + p.gx[0] * fx + p.gy[0] * fy;
-  const float q1 = p.c[1] + p.gx[1] * fx + p.gy[1] * fy;
-  const float q2 = p.c[2] + p.gx[2] * fx + p.gy[2] * fy;
-  const float inv_sum = 1.0f / (q0 + q1 + q2);
-  const glm::vec3 b(q0 * inv_sum, q1 * inv_sum, q2 * inv_sum);
-  if (!entry.bary) return b;
-  const ClipBary& m = *entry.bary;
-  return b.x * m[0] + b.y * m[1] + b.z * m[2];
-}
-
-template <typename T>
-inline T interpolate(const std::vector<T>& values, const std::uint32_t (&v)[3], const glm::vec3& b) {
-  return b.x * values[v[0]] + b.y * values[v[1]] + b.z * values[v[2]];
-}
 
 // Where shaded pixels go: the float image as they are, or the 8-bit image
 // as sRGB codes (the background encoded once).
@@ -41,6 +23,7 @@ class FloatPixels {
  public:
   FloatPixels(Image& image, const glm::vec3& background) : image_(image), background_(background) {}
   void put(int x, int y, const glm::vec3& c) { image_.at(x, y) = c; }
+  glm::vec3 get(int x, int y) const { return image_.at(x, y); }
   void put_background(int x, int y) { image_.at(x, y) = background_; }
 
  private:
@@ -68,6 +51,10 @@ class SrgbPixels {
     p[0] = c.x, p[1] = c.y, p[2] = c.z;
     first_[ly] = std::min(first_[ly], lx);
     last_[ly] = std::max(last_[ly], lx);
+  }
+  glm::vec3 get(int x, int y) const {
+    const float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+    return {p[0], p[1], p[2]};
   }
   void put_background(int, int) {}  // see finish()
   void finish() {
@@ -109,7 +96,7 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
   const auto flush_flat = [&] {
     if (points.count == 0) return;
     const MaterialFrame& m = frame.materials[points.material];
-    shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points.batch(points.count));
+    shading::shade_batch(m.model, m.npr, m.terms, frame.lights, frame.eye, points.batch(points.count));
     for (int i = 0; i < points.count; ++i)
       buf.entries[buf.flat_entry[i]].flat_color = {points.r[i], points.g[i], points.b[i]};
     points.count = 0;
@@ -139,7 +126,7 @@ template <typename Pixels>
 void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
   if (points.count == 0) return;
   const MaterialFrame& m = frame.materials[points.material];
-  shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points.batch(points.count));
+  shading::shade_batch(m.model, m.npr, m.terms, frame.lights, frame.eye, points.batch(points.count));
   for (int i = 0; i < points.count; ++i) {
     const int local = points.pixel[i];
     out.put(rect.x0 + local % kTileSize, rect.y0 + local / kTileSize, {points.r[i], points.g[i], points.b[i]});
@@ -182,6 +169,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
     }
   }
   flush(frame, phong, rect, out);
+  if (frame.stylised) stylise_tile(frame, buf, rect, out);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 #include "raster/clip.h"
 #include "raster/transform.h"
 #include "raster/vertex_block.h"
-#include "shading/batch.h"
+#include "shading/npr_batch.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -17,10 +17,15 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   frame.background = scene.background;
   frame.lights = shading::prepare(scene.lights);
   frame.materials.clear();
-  for (const Material& m : scene.materials)
-    frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided});
+  bool stylised = false;  // some material needs the world position of every pixel (art, contours)
+  for (const Material& m : scene.materials) {
+    const bool npr = m.npr.model != NprModel::none || m.npr.art.style != ArtStyle::none;
+    stylised |= m.npr.art.style != ArtStyle::none || (m.npr.model == NprModel::map && m.npr.map.contour_interval > 0);
+    frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided, npr ? &m.npr : nullptr});
+  }
   if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
-                                                          ReflectionModel::phong, false});
+                                                          ReflectionModel::phong, false, nullptr});
+  frame.stylised = stylised;
   frame.objects.clear();
   std::uint32_t vertices = 0;
   std::uint64_t triangles = 0;
@@ -41,7 +46,7 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   for (const MaterialFrame& m : frame.materials) double_sided |= m.double_sided;
   auto size = [vertices](std::vector<glm::vec3>& v, bool needed) { v.resize(needed ? vertices : 0); };
   frame.screen.resize(vertices);
-  size(frame.world_position, flat || phong);
+  size(frame.world_position, flat || phong || stylised);
   size(frame.world_normal, phong);
   size(frame.color_front, gouraud);
   size(frame.color_back, gouraud && double_sided);
@@ -57,7 +62,7 @@ struct VertexBatch : shading::PointArrays<kVertexBlock> {
     const MaterialFrame& m = frame.materials[material];
     if (sign < 0)
       for (int i = 0; i < count; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
-    shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, batch(count));
+    shading::shade_batch(m.model, m.npr, m.terms, frame.lights, frame.eye, batch(count));
     for (int i = 0; i < count; ++i) out[first + i] = {r[i], g[i], b[i]};
   }
 };

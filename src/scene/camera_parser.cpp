@@ -9,12 +9,24 @@ namespace valgus::scene_parts {
 Camera parse_camera(const json::Node& node, const Camera& base, bool animation_key) {
   // A key moves the camera; its clipping planes stay the scene camera's.
   const json::Object obj = animation_key ? json::Object(node, {"frame", "eye", "target", "up", "fov_y"})
-                                         : json::Object(node, {"eye", "target", "up", "fov_y", "near", "far"});
+                                         : json::Object(node, {"eye", "target", "up", "fov_y", "near", "far",
+                                                               "projection", "height"});
   Camera c = base;
   if (auto n = obj.get("eye")) c.eye = n->vec3();
   if (auto n = obj.get("target")) c.target = n->vec3();
   if (auto n = obj.get("up")) c.up = n->vec3();
   if (auto n = obj.get("fov_y")) c.fov_y_deg = scene_values::in_range(*n, 0, 180, true);
+  if (auto n = obj.get("projection")) {
+    const std::string p = n->string();
+    if (p != "perspective" && p != "orthographic")
+      n->fail("expected \"perspective\" or \"orthographic\", got \"" + p + "\"");
+    c.orthographic = p == "orthographic";
+  }
+  if (auto n = obj.get("height")) {
+    if (!c.orthographic) n->fail("only for \"projection\": \"orthographic\"");
+    c.ortho_height = n->number();
+    if (!(c.ortho_height > 0)) n->fail("must be > 0, got " + scene_values::format(c.ortho_height));
+  }
   const std::optional<json::Node> near = obj.get("near"), far = obj.get("far");
   if (near) {
     c.near = near->number();

@@ -6,12 +6,18 @@ namespace valgus::scene_parts {
 
 using scene_values::color;
 
-Material parse_material(const json::Node& node, const std::string& name) {
+Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir) {
   const json::Object obj(node, {"model", "ambient", "diffuse", "specular", "shininess", "emission",
-                                "double_sided", "mirror", "transmission", "ior"});
+                                "double_sided", "mirror", "transmission", "ior", "toon", "gooch", "map", "art"});
   Material m;
   m.name = name;
-  if (auto n = obj.get("model")) m.model = scene_values::reflection_model(*n);
+  if (auto n = obj.get("model"); n && !parse_npr_model(*n, m.npr)) {
+    const std::string s = n->string();
+    if (s != "phong" && s != "blinn-phong")
+      n->fail("unknown reflection model \"" + s + "\" (expected one of: phong, blinn-phong, toon, gooch, map)");
+    m.model = scene_values::reflection_model(*n);
+  }
+  parse_npr_keys(obj, base_dir, m.npr);
   if (auto n = obj.get("ambient")) m.ambient = color(*n);
   if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
   if (auto n = obj.get("specular")) m.specular = color(*n);

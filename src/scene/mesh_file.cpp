@@ -5,6 +5,8 @@
 #include "scene/assimp_import.h"
 #include "scene/file_access.h"
 #include "scene/gltf_check.h"
+#include "geometry/height_field.h"
+#include "image/height_png.h"
 #include "scene/ply_reader.h"
 
 #include <valgus/error.h>
@@ -51,6 +53,9 @@ MeshFile read_mesh_file(const std::string& path) {
   MeshFile file;
   if (ext == ".ply") {
     file = read_ply(path, read_file(path));
+  } else if (ext == ".png") {
+    const HeightMap map = read_height_png(path);
+    file.mesh = height_field_mesh(map.width, map.height, map.samples);
   } else if (ext == ".gltf" || ext == ".glb") {
     check_gltf(path);
     AssimpOptions options;

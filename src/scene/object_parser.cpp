@@ -74,7 +74,7 @@ class ObjectParser {
       : defaults_(defaults), materials_(materials), base_dir_(base_dir), scene_(scene) {}
 
   void parse(const json::Node& node) {
-    const json::Object obj(node, {"mesh", "material", "shading", "normals", "translate", "rotate", "scale"});
+    const json::Object obj(node, {"mesh", "material", "shading", "normals", "translate", "rotate", "scale", "outline"});
     Object object;
     object.shading = defaults_.shading;
     NormalWeighting weighting = defaults_.normals;
@@ -84,6 +84,7 @@ class ObjectParser {
     if (auto n = obj.get("translate")) translate = n->vec3();
     if (auto n = obj.get("rotate")) rotate = n->vec3("[rx, ry, rz] in degrees");
     if (auto n = obj.get("scale")) scale = parse_scale(*n);
+    if (auto n = obj.get("outline")) object.outline = parse_outline(*n);
     object.model = object_matrix(translate, rotate, scale);
     const bool mirrored = scale.x * scale.y * scale.z < 0;  // det(M): rotations keep it
 

@@ -52,11 +52,16 @@ Scene parse_scene(const std::string& json_text, const std::string& origin) {
   if (auto n = top.get("materials")) {
     for (const auto& [name, node] : n->members()) {
       names.emplace(name, static_cast<std::uint32_t>(scene.materials.size()));
-      scene.materials.push_back(scene_parts::parse_material(node, name));
+      scene.materials.push_back(scene_parts::parse_material(node, name, std::filesystem::path(origin).parent_path()));
     }
   }
   if (auto n = top.get("objects")) {
     scene_parts::parse_objects(*n, defaults, names, std::filesystem::path(origin).parent_path(), scene);
+  }
+  // Outlines need each outlined mesh's edge adjacency: built once here.
+  for (const Object& object : scene.objects) {
+    Mesh& mesh = scene.meshes[object.mesh];
+    if (object.outline.enabled && mesh.edges.empty()) compute_edge_adjacency(mesh);
   }
   return scene;
 }

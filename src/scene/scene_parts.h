@@ -18,7 +18,13 @@ Camera parse_camera(const json::Node& node, const Camera& base, bool animation_k
 CameraAnimation parse_animation(const json::Node& node, const Camera& camera);
 
 Light parse_light(const json::Node& node);
-Material parse_material(const json::Node& node, const std::string& name);
+Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir);
+
+// npr_parser.cpp: "model" values toon, gooch, map (false for any other);
+// the material keys "toon", "gooch", "map", "art"; an object's "outline".
+bool parse_npr_model(const json::Node& node, NprStyle& style);
+void parse_npr_keys(const json::Object& material, const std::filesystem::path& base_dir, NprStyle& style);
+OutlineStyle parse_outline(const json::Node& node);
 
 struct ObjectDefaults {
   ShadingMode shading = ShadingMode::gouraud;

@@ -1,0 +1,161 @@
+#include "raster/outline_pass.h"
+
+#include "geometry/feature_edges.h"
+#include "raster/transform.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace valgus::raster {
+
+bool OutlinePass::begin(const Scene& scene) {
+  const bool any = std::any_of(scene.objects.begin(), scene.objects.end(),
+                               [](const Object& o) { return o.outline.enabled; });
+  if (!any) return false;
+  width_ = scene.width, height_ = scene.height;
+  const std::size_t n = std::size_t(width_) * height_;
+  depth_.resize(n);
+  slope_.resize(n);
+  if (ink_.size() != n) ink_.assign(n, Ink{});
+  return true;
+}
+
+void OutlinePass::store_depth(const TileBuffers& buffers, const TileRect& rect) {
+  // The depth kept is pushed back by the surface's depth change to its
+  // neighbours (within the tile) times the line's reach: glPolygonOffset's
+  // slope-scaled offset, so that a line drawn on its own surface is not
+  // hidden by that surface however steeply it turns away from the eye.
+  const int w = rect.width(), h = rect.height();
+  for (int ly = 0; ly < h; ++ly)
+    for (int lx = 0; lx < w; ++lx) {
+      const float* d = buffers.depth + ly * kTileSize + lx;
+      float slope = 0;
+      if (*d < 1.0f) {
+        auto neighbour = [&](bool inside, int offset) {
+          if (inside && d[offset] < 1.0f) slope = std::max(slope, std::abs(d[offset] - *d));
+        };
+        neighbour(lx > 0, -1), neighbour(lx + 1 < w, 1), neighbour(ly > 0, -kTileSize), neighbour(ly + 1 < h, kTileSize);
+      }
+      const std::size_t i = std::size_t(rect.y0 + ly) * width_ + rect.x0 + lx;
+      depth_[i] = *d, slope_[i] = slope;
+    }
+}
+
+// Window depth z_w = z_ndc/2 + 1/2 back to the distance along the view
+// axis: perspective d = 2 n f / ((f + n) - z_ndc (f - n)); orthographic
+// d = n + z_w (f - n).
+float OutlinePass::eye_depth(float window_z, const Camera& c) const {
+  if (c.orthographic) return c.near + window_z * (c.far - c.near);
+  const float z_ndc = 2.0f * window_z - 1.0f;
+  return 2.0f * c.near * c.far / ((c.far + c.near) - z_ndc * (c.far - c.near));
+}
+
+void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object,
+                               const Camera& camera) {
+  // Clip against the near plane z >= -w (the far side needs no clip: beyond
+  // far, every surface depth is nearer and the line is hidden).
+  const float da = a.z + a.w, db = b.z + b.w;
+  if (da < 0 && db < 0) return;
+  if (da < 0) a = glm::mix(a, b, da / (da - db));
+  if (db < 0) b = glm::mix(b, a, db / (db - da));
+  const glm::vec3 p = ndc_to_window(glm::vec3(a) / a.w, width_, height_);
+  const glm::vec3 q = ndc_to_window(glm::vec3(b) / b.w, width_, height_);
+  const glm::vec2 d(q.x - p.x, q.y - p.y);
+  const float len2 = glm::dot(d, d), len = std::sqrt(len2);
+  const float r = 0.5f * style.width_px;
+  const float reach = r + 1.0f;  // coverage reaches r + 1/2 from the centre line
+  // Walk the major axis; each column (row) visits a band about the centre line.
+  const bool x_major = std::abs(d.x) >= std::abs(d.y);
+  const float major0 = x_major ? std::min(p.x, q.x) : std::min(p.y, q.y);
+  const float major1 = x_major ? std::max(p.x, q.x) : std::max(p.y, q.y);
+  const int size_major = x_major ? width_ : height_, size_minor = x_major ? height_ : width_;
+  const int m0 = std::max(0, int(std::floor(major0 - reach))), m1 = std::min(size_major - 1, int(std::ceil(major1 + reach)));
+  const float slope = x_major ? (d.x != 0 ? d.y / d.x : 0) : (d.y != 0 ? d.x / d.y : 0);
+  const float band = reach * std::sqrt(1 + slope * slope) + 1.0f;
+  for (int m = m0; m <= m1; ++m) {
+    const float mc = float(m) + 0.5f;
+    const float along = std::clamp(mc, major0, major1);
+    const float start_major = x_major ? p.x : p.y, start_minor = x_major ? p.y : p.x;
+    const float centre = start_minor + (along - start_major) * slope;
+    const int n0 = std::max(0, int(std::floor(centre - band))), n1 = std::min(size_minor - 1, int(std::ceil(centre + band)));
+    for (int n = n0; n <= n1; ++n) {
+      const int x = x_major ? m : n, y = x_major ? n : m;
+      const glm::vec2 c(float(x) + 0.5f - p.x, float(y) + 0.5f - p.y);
+      const float t = len2 > 0 ? std::clamp(glm::dot(c, d) / len2, 0.0f, 1.0f) : 0.0f;
+      const float dist = glm::length(c - t * d);
+      const float coverage = std::clamp(r + 0.5f - dist, 0.0f, 1.0f);
+      if (coverage <= 0) continue;
+      const std::size_t i = std::size_t(y) * width_ + x;
+      const float line_depth = eye_depth(p.z + t * (q.z - p.z), camera);
+      const float surface = std::min(depth_[i] + slope_[i] * reach, 1.0f);
+      const bool visible = line_depth <= eye_depth(surface, camera) * (1.0f + style.depth_tolerance);
+      Ink& ink = ink_[i];
+      if (ink.visible == 0 && ink.hidden == 0) touched_.push_back(static_cast<std::uint32_t>(i));
+      if (visible) {
+        if (coverage > ink.visible) ink.visible = coverage, ink.visible_object = object;
+      } else if (style.hidden_dashed && std::fmod(t * len, 2 * style.dash_px) < style.dash_px) {
+        if (coverage > ink.hidden) ink.hidden = coverage, ink.hidden_object = object;
+      }
+    }
+  }
+}
+
+void OutlinePass::draw_lines(const Scene& scene, const Frame& frame) {
+  for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
+    const Object& object = scene.objects[o];
+    const OutlineStyle& style = object.outline;
+    if (!style.enabled) continue;
+    const Mesh& mesh = scene.meshes[object.mesh];
+    // API users may hand over meshes without adjacency: built for this frame then.
+    const std::vector<MeshEdge>* edges = &mesh.edges;
+    if (edges->empty()) scratch_edges_ = edge_adjacency(mesh), edges = &scratch_edges_;
+    face_normals(mesh, normals_);
+    const glm::vec3 eye = glm::vec3(glm::inverse(object.model) * glm::vec4(scene.camera.eye, 1.0f));
+    front_.resize(mesh.triangles.size());
+    if (scene.camera.orthographic) {
+      const glm::vec3 view_dir = glm::vec3(glm::inverse(object.model) *
+                                           glm::vec4(scene.camera.target - scene.camera.eye, 0.0f));
+      for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) front_[f] = faces_direction(normals_, f, view_dir);
+    } else {
+      for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) front_[f] = faces_eye(mesh, normals_, f, eye);
+    }
+    const std::uint8_t wanted = (style.silhouette ? kEdgeSilhouette : 0) | (style.crease ? kEdgeCrease : 0) |
+                                (style.boundary ? kEdgeBoundary : 0);
+    const float cos_threshold = std::cos(glm::radians(style.crease_angle_deg));
+    const glm::mat4& mvp = frame.objects[o].mvp;
+    for (const MeshEdge& e : *edges) {
+      if (!(classify_edge(e, normals_, front_, cos_threshold) & wanted)) continue;
+      draw_segment(mvp * glm::vec4(mesh.positions[e.v[0]], 1.0f), mvp * glm::vec4(mesh.positions[e.v[1]], 1.0f),
+                   style, o, scene.camera);
+    }
+  }
+}
+
+void OutlinePass::draw(const Scene& scene, const Frame& frame, Image& image) {
+  draw_lines(scene, frame);
+  for (const std::uint32_t i : touched_) {
+    Ink& ink = ink_[i];
+    glm::vec3& c = image.pixels[i];
+    c = glm::mix(c, scene.objects[ink.hidden_object].outline.color, ink.hidden);
+    c = glm::mix(c, scene.objects[ink.visible_object].outline.color, ink.visible);
+    ink = Ink{};
+  }
+  touched_.clear();
+}
+
+void OutlinePass::draw(const Scene& scene, const Frame& frame, SrgbImage& image) {
+  draw_lines(scene, frame);
+  for (const std::uint32_t i : touched_) {
+    Ink& ink = ink_[i];
+    std::uint8_t* code = image.rgb.data() + 3 * std::size_t(i);
+    // Lines blend in linear light, as in the float image.
+    glm::vec3 c(srgb_decode(code[0] / 255.0f), srgb_decode(code[1] / 255.0f), srgb_decode(code[2] / 255.0f));
+    c = glm::mix(c, scene.objects[ink.hidden_object].outline.color, ink.hidden);
+    c = glm::mix(c, scene.objects[ink.visible_object].outline.color, ink.visible);
+    for (int k = 0; k < 3; ++k) code[k] = srgb_encode_8bit(c[k]);
+    ink = Ink{};
+  }
+  touched_.clear();
+}
+
+}  // namespace valgus::raster

@@ -1,0 +1,48 @@
+#pragma once
+// Outlines (docs/npr.md): after visibility, the feature edges of every
+// outlined object (geometry/feature_edges.h: silhouettes for this view,
+// creases, boundaries) are projected and drawn as anti-aliased lines of a
+// width in pixels, depth-tested against the frame's depth buffer with a
+// relative tolerance in eye depth, so that a line on the surface it belongs
+// to survives while surfaces in front hide it (the surface depth is offset
+// by its slope, as glPolygonOffset does, plus a small relative tolerance). Hidden parts are dropped or,
+// with "hidden": "dashed", drawn dashed.
+#include "raster/frame.h"
+#include "raster/tile.h"
+
+#include <valgus/image.h>
+#include <valgus/scene.h>
+
+#include <vector>
+
+namespace valgus::raster {
+
+class OutlinePass {
+ public:
+  // Whether the scene has outlines; if so, sizes the depth buffer.
+  bool begin(const Scene& scene);
+  // Keeps a tile's resolved depths (called per tile, tiles in parallel).
+  void store_depth(const TileBuffers& buffers, const TileRect& rect);
+  // Draws every outlined object's lines into the shaded image.
+  void draw(const Scene& scene, const Frame& frame, Image& image);
+  void draw(const Scene& scene, const Frame& frame, SrgbImage& image);
+
+ private:
+  struct Ink {
+    float visible = 0, hidden = 0;    // line coverage, the larger of overlapping lines
+    std::uint32_t visible_object = 0, hidden_object = 0;
+  };
+  void draw_lines(const Scene& scene, const Frame& frame);
+  void draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object, const Camera& camera);
+  float eye_depth(float window_z, const Camera& camera) const;
+
+  int width_ = 0, height_ = 0;
+  std::vector<float> depth_, slope_;  // window depth; its largest step to a neighbour
+  std::vector<Ink> ink_;
+  std::vector<std::uint32_t> touched_;  // pixels with ink, cleared after compositing
+  std::vector<glm::vec3> normals_;
+  std::vector<std::uint8_t> front_;
+  std::vector<MeshEdge> scratch_edges_;
+};
+
+}  // namespace valgus::raster
