@@ -16,22 +16,52 @@ if(VALGUS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${VALGUS_CCACHE})
 endif()
 
+# Sanitizer builds (docs/robustness.md): VALGUS_SANITIZE instruments
+# everything with AddressSanitizer + UBSan (gcc or clang); VALGUS_FUZZ (clang
+# only) also adds libFuzzer's coverage and builds the fuzz/ targets. Both live
+# in their own build folder (build-asan), never in the release build.
+option(VALGUS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(VALGUS_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(VALGUS_SANITIZE OR VALGUS_FUZZ)
+  set(VALGUS_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(VALGUS_FUZZ)
+    list(APPEND VALGUS_SANITIZERS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${VALGUS_SANITIZERS} -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(SDL2 REQUIRED)
+# Debian's python3 (with python3-numpy and python3-pytest), not whichever
+# python3 comes first on PATH: the module and its tests need that one.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 
 # The library: one folder per stage of the data flow (docs/design.md).
-# Leaves (color, geometry, shading, image) never include raster, trace, scene or app;
+# Leaves (color, geometry, shading, image, texture) never include raster, trace, scene or app;
 # raster and trace never include each other.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
-  src/color/*.cpp src/geometry/*.cpp src/shading/*.cpp src/image/*.cpp
-  src/scene/*.cpp src/raster/*.cpp src/trace/*.cpp)
+  src/color/*.cpp
+  src/geometry/*.cpp
+  src/shading/*.cpp
+  src/image/*.cpp
+  src/texture/*.cpp
+  src/io/*.cpp
+  src/scene/*.cpp
+  src/raster/*.cpp
+  src/trace/*.cpp)
 # The tables of data/ become one generated source (cmake/embed_data.cmake), so
 # the library reads nothing from the source tree at run time.
 file(GLOB_RECURSE VALGUS_DATA_FILES CONFIGURE_DEPENDS data/*.csv)
@@ -62,7 +92,7 @@ target_include_directories(valgus PUBLIC include PRIVATE src)
 target_compile_options(valgus PRIVATE -Wall -Wextra)
 target_compile_definitions(valgus PUBLIC GLM_FORCE_XYZW_ONLY)
 target_link_libraries(valgus PUBLIC glm::glm
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json PNG::PNG JPEG::JPEG
           OpenEXR::OpenEXR TBB::tbb Freetype::Freetype embree)
 
 file(GLOB VALGUS_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
@@ -70,7 +100,7 @@ add_executable(valgus_cli ${VALGUS_APP_SOURCES})
 set_target_properties(valgus_cli PROPERTIES OUTPUT_NAME valgus)
 target_include_directories(valgus_cli PRIVATE src)
 target_compile_options(valgus_cli PRIVATE -Wall -Wextra)
-target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb SDL2::SDL2)
 
 option(VALGUS_TESTS "Build the tests" ON)
 if(VALGUS_TESTS)
@@ -78,13 +108,24 @@ if(VALGUS_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE VALGUS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  add_executable(valgus_tests ${VALGUS_TEST_SOURCES})
+  # The viewer's controls are plain code, tested without a window.
+  add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp)
   target_include_directories(valgus_tests PRIVATE src tests)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     VALGUS_BINARY="$<TARGET_FILE:valgus_cli>")
-  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb GTest::gtest_main)
+  target_link_libraries(valgus_tests PRIVATE valgus nlohmann_json::nlohmann_json TBB::tbb PNG::PNG JPEG::JPEG GTest::gtest_main)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
+  # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
+  # where Xvfb, xdotool or ImageMagick is missing.
+  add_test(NAME view_xvfb COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests/view)
+  set_tests_properties(view_xvfb PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "viewer tests skipped"
+    ENVIRONMENT "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
+
+if(VALGUS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 option(VALGUS_BENCH "Build the benchmarks and the llvmpipe reference" OFF)

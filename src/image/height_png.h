@@ -13,7 +13,7 @@ struct HeightMap {
   std::vector<float> samples;  // row-major, row 0 at the top
 };
 
-inline constexpr int kMaxHeightMapSide = 8192;
+inline constexpr int kMaxHeightMapSide = 4096;
 
 // Throws valgus::Error "path: ..." for unreadable files, colour PNGs, and
 // sides under 2 or over kMaxHeightMapSide (checked before any allocation).

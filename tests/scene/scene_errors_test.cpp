@@ -133,6 +133,21 @@ const BadScene kBad[] = {
      {"lights[0].cutoff: must be in [0, 90], got 90.5"}},
     {"CutoffNegative", with_light(R"({"type": "spot", "position": [0,0,0], "direction": [0,0,-1], "cutoff": -1})"),
      {"lights[0].cutoff: must be in [0, 90], got -1"}},
+    // Shadows and the ray tracer's material keys (issue 12).
+    {"NegativeRadius", with_light(R"({"type": "point", "position": [0,0,0], "radius": -0.1})"),
+     {"lights[0].radius: must be >= 0, got -0.1"}},
+    {"AngleAbove90", with_light(R"({"type": "directional", "direction": [0,0,-1], "angle": 91})"),
+     {"lights[0].angle: must be in [0, 90], got 91"}},
+    {"RadiusOnDirectional", with_light(R"({"type": "directional", "direction": [0,0,-1], "radius": 1})"),
+     {"lights[0].radius: unknown key for a directional light"}},
+    {"ShadowsNotBoolean", with_light(R"({"type": "point", "position": [0,0,0], "shadows": 1})"),
+     {"lights[0].shadows: expected true or false, got a number"}},
+    {"NegativeIor", R"({"materials": {"glass": {"ior": -1.5}}})",
+     {"materials.glass.ior: index of refraction must be > 0, got -1.5"}},
+    {"ZeroIor", R"({"materials": {"glass": {"ior": 0}}})", {"materials.glass.ior: index of refraction must be > 0, got 0"}},
+    {"TransmissionAboveOne", R"({"materials": {"glass": {"transmission": 1.5}}})",
+     {"materials.glass.transmission: must be in [0, 1], got 1.5"}},
+    {"NegativeMirror", R"({"materials": {"m": {"mirror": [0.5, -0.1, 0]}}})", {"materials.m.mirror[1]"}},
     // Names.
     {"UnknownLightType", with_light(R"({"type": "area"})"),
      {"lights[0].type: unknown light type \"area\" (expected one of: directional, point, spot)"}},
@@ -194,9 +209,10 @@ INSTANTIATE_TEST_SUITE_P(Scene, SceneErrors, testing::ValuesIn(kBad),
                          [](const testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
 
 TEST(SceneErrorsDeep, DeepNestingIsAnErrorNotACrash) {
+  // The document is depth 1, the k-th "[" (column 11 + k) depth k + 1.
   const std::size_t depth = 100000;
   const std::string text = R"({"lights": )" + std::string(depth, '[') + std::string(depth, ']') + "}";
-  test::error_of([&] { parse_scene(text, "scene.json"); }, {"scene.json: lights[0]: expected an object, got an array"});
+  test::error_of([&] { parse_scene(text, "scene.json"); }, {"scene.json:1:267: JSON nested deeper than 256 levels"});
   // A duplicate key deep down is named with its whole path.
   std::string nested = "{\"x\": ";
   for (int i = 0; i < 3; ++i) nested += R"({"a": [)";
