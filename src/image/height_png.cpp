@@ -1,4 +1,5 @@
 #include "image/height_png.h"
+#include "image/libpng_support.h"
 
 #include <valgus/error.h>
 
@@ -9,23 +10,9 @@
 #include <cstring>
 
 namespace valgus {
-namespace {
-
-struct File {
-  std::FILE* f;
-  ~File() {
-    if (f) std::fclose(f);
-  }
-};
-
-[[noreturn]] void on_error(png_structp png, png_const_charp message) {
-  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
-  std::longjmp(png_jmpbuf(png), 1);
-}
-
-void on_warning(png_structp, png_const_charp) {}
-
-}  // namespace
+using png_support::File;
+using png_support::on_error;
+using png_support::on_warning;
 
 HeightMap read_height_png(const std::string& path) {
   File file{std::fopen(path.c_str(), "rb")};

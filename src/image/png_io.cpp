@@ -1,6 +1,7 @@
 // 8-bit sRGB PNG through libpng, with its setjmp error path turned into
 // valgus::Error.
 #include "image/formats.h"
+#include "image/libpng_support.h"
 
 #include <valgus/error.h>
 
@@ -12,24 +13,9 @@
 #include <vector>
 
 namespace valgus {
-namespace {
-
-struct File {
-  std::FILE* f;
-  ~File() {
-    if (f) std::fclose(f);
-  }
-};
-
-[[noreturn]] void on_png_error(png_structp png, png_const_charp message) {
-  auto* text = static_cast<std::string*>(png_get_error_ptr(png));
-  *text = message;
-  std::longjmp(png_jmpbuf(png), 1);
-}
-
-void on_png_warning(png_structp, png_const_charp) {}
-
-}  // namespace
+using png_support::File;
+constexpr auto on_png_error = png_support::on_error;
+constexpr auto on_png_warning = png_support::on_warning;
 
 void write_png(const std::string& path, const SrgbImage& image) {
   // libpng takes row pointers to non-const bytes but only reads them.

@@ -4,6 +4,7 @@
 #include "raster/transform.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace valgus::raster {
@@ -15,30 +16,31 @@ bool OutlinePass::begin(const Scene& scene) {
   width_ = scene.width, height_ = scene.height;
   const std::size_t n = std::size_t(width_) * height_;
   depth_.resize(n);
-  slope_.resize(n);
   if (ink_.size() != n) ink_.assign(n, Ink{});
   return true;
 }
 
 void OutlinePass::store_depth(const TileBuffers& buffers, const TileRect& rect) {
-  // The depth kept is pushed back by the surface's depth change to its
-  // neighbours (within the tile) times the line's reach: glPolygonOffset's
-  // slope-scaled offset, so that a line drawn on its own surface is not
-  // hidden by that surface however steeply it turns away from the eye.
-  const int w = rect.width(), h = rect.height();
-  for (int ly = 0; ly < h; ++ly)
-    for (int lx = 0; lx < w; ++lx) {
-      const float* d = buffers.depth + ly * kTileSize + lx;
-      float slope = 0;
-      if (*d < 1.0f) {
-        auto neighbour = [&](bool inside, int offset) {
-          if (inside && d[offset] < 1.0f) slope = std::max(slope, std::abs(d[offset] - *d));
-        };
-        neighbour(lx > 0, -1), neighbour(lx + 1 < w, 1), neighbour(ly > 0, -kTileSize), neighbour(ly + 1 < h, kTileSize);
-      }
-      const std::size_t i = std::size_t(rect.y0 + ly) * width_ + rect.x0 + lx;
-      depth_[i] = *d, slope_[i] = slope;
-    }
+  for (int y = rect.y0; y < rect.y1; ++y)
+    std::copy_n(buffers.depth + (y - rect.y0) * kTileSize, rect.width(),
+                depth_.data() + std::size_t(y) * width_ + rect.x0);
+}
+
+// The surface depth a line is tested against: pushed back by the surface's
+// largest depth step to a neighbour (background excluded) times the line's
+// reach, glPolygonOffset's slope-scaled offset, so that a line drawn on its
+// own surface is not hidden by that surface however steeply it turns away
+// from the eye. Computed only for the pixels lines touch.
+float OutlinePass::offset_depth(int x, int y, float reach) const {
+  const std::size_t i = std::size_t(y) * width_ + x;
+  const float z = depth_[i];
+  if (z >= 1.0f) return z;
+  float slope = 0;
+  auto neighbour = [&](bool inside, std::ptrdiff_t offset) {
+    if (inside && depth_[i + offset] < 1.0f) slope = std::max(slope, std::abs(depth_[i + offset] - z));
+  };
+  neighbour(x > 0, -1), neighbour(x + 1 < width_, 1), neighbour(y > 0, -width_), neighbour(y + 1 < height_, width_);
+  return std::min(z + slope * reach, 1.0f);
 }
 
 // Window depth z_w = z_ndc/2 + 1/2 back to the distance along the view
@@ -87,7 +89,7 @@ void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& sty
       if (coverage <= 0) continue;
       const std::size_t i = std::size_t(y) * width_ + x;
       const float line_depth = eye_depth(p.z + t * (q.z - p.z), camera);
-      const float surface = std::min(depth_[i] + slope_[i] * reach, 1.0f);
+      const float surface = offset_depth(x, y, reach);
       const bool visible = line_depth <= eye_depth(surface, camera) * (1.0f + style.depth_tolerance);
       Ink& ink = ink_[i];
       if (ink.visible == 0 && ink.hidden == 0) touched_.push_back(static_cast<std::uint32_t>(i));
@@ -145,11 +147,17 @@ void OutlinePass::draw(const Scene& scene, const Frame& frame, Image& image) {
 
 void OutlinePass::draw(const Scene& scene, const Frame& frame, SrgbImage& image) {
   draw_lines(scene, frame);
+  // The linear value of each 8-bit code, decoded once.
+  static const std::array<float, 256> linear = [] {
+    std::array<float, 256> t{};
+    for (int c = 0; c < 256; ++c) t[c] = srgb_decode(float(c) / 255.0f);
+    return t;
+  }();
   for (const std::uint32_t i : touched_) {
     Ink& ink = ink_[i];
     std::uint8_t* code = image.rgb.data() + 3 * std::size_t(i);
     // Lines blend in linear light, as in the float image.
-    glm::vec3 c(srgb_decode(code[0] / 255.0f), srgb_decode(code[1] / 255.0f), srgb_decode(code[2] / 255.0f));
+    glm::vec3 c(linear[code[0]], linear[code[1]], linear[code[2]]);
     c = glm::mix(c, scene.objects[ink.hidden_object].outline.color, ink.hidden);
     c = glm::mix(c, scene.objects[ink.visible_object].outline.color, ink.visible);
     for (int k = 0; k < 3; ++k) code[k] = srgb_encode_8bit(c[k]);

@@ -35,9 +35,10 @@ class OutlinePass {
   void draw_lines(const Scene& scene, const Frame& frame);
   void draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object, const Camera& camera);
   float eye_depth(float window_z, const Camera& camera) const;
+  float offset_depth(int x, int y, float reach) const;
 
   int width_ = 0, height_ = 0;
-  std::vector<float> depth_, slope_;  // window depth; its largest step to a neighbour
+  std::vector<float> depth_;  // window depth of the whole frame
   std::vector<Ink> ink_;
   std::vector<std::uint32_t> touched_;  // pixels with ink, cleared after compositing
   std::vector<glm::vec3> normals_;
