@@ -3,7 +3,8 @@
 #include "raster/clip.h"
 #include "raster/transform.h"
 #include "raster/vertex_block.h"
-#include "shading/npr_batch.h"
+#include "raster/shadowed_lighting.h"
+#include "shading/batch.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -23,9 +24,9 @@ void prepare_frame(const Scene& scene, Frame& frame) {
     stylised |= m.npr.art.style != ArtStyle::none || (m.npr.model == NprModel::map && m.npr.map.contour_interval > 0);
     frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided, npr ? &m.npr : nullptr});
   }
-  if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
-                                                          ReflectionModel::phong, false, nullptr});
   frame.stylised = stylised;
+  if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
+                                                          ReflectionModel::phong, false});
   frame.objects.clear();
   std::uint32_t vertices = 0;
   std::uint64_t triangles = 0;
@@ -57,12 +58,16 @@ namespace {
 // Gouraud lights vertices SIMD-wide: a block of vertices sharing a material
 // is lit by the batch kernel from the block's structure-of-arrays output.
 struct VertexBatch : shading::PointArrays<kVertexBlock> {
+  // With shadows, a vertex's rays start along its own (possibly negated)
+  // normal, and its frame index seeds its soft-shadow samples.
+  std::uint32_t key[kVertexBlock + shading::kBatchAlign];
   void light(Frame& frame, std::uint32_t first, int count, std::uint32_t material, std::vector<glm::vec3>& out,
              float sign) {
-    const MaterialFrame& m = frame.materials[material];
     if (sign < 0)
       for (int i = 0; i < count; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
-    shading::shade_batch(m.model, m.npr, m.terms, frame.lights, frame.eye, batch(count));
+    if (frame.shadows)
+      for (int i = 0; i < count; ++i) key[i] = first + static_cast<std::uint32_t>(i);
+    light_batch(frame, material, batch(count), nx, ny, nz, key);
     for (int i = 0; i < count; ++i) out[first + i] = {r[i], g[i], b[i]};
   }
 };

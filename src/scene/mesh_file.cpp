@@ -76,9 +76,10 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
                   " height map needs more than the memory limit");
     file.mesh = height_field_mesh(map.width, map.height, map.samples);
   } else if (ext == ".gltf" || ext == ".glb") {
-    check_gltf(path, options);
+    const GltfExtras extras = check_gltf(path, options);
     AssimpOptions assimp;
     assimp.gltf = true;
+    assimp.gltf_extras = &extras;
     file = import_with_assimp(path, assimp);
   } else {
     check_assimp_input(path, ext, options);

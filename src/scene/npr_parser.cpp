@@ -125,17 +125,17 @@ bool parse_npr_model(const json::Node& node, NprStyle& style) {
   return true;
 }
 
-void parse_npr_keys(const json::Object& obj, const std::filesystem::path& base_dir, NprStyle& style) {
+void parse_npr_keys(const json::Node& obj, const std::filesystem::path& base_dir, NprStyle& style) {
   // A style's parameters only with its model, so that a misspelt model is not silently ignored.
   auto only_with = [&](std::string_view key, NprModel model, const char* name) -> std::optional<json::Node> {
-    auto n = obj.get(key);
+    auto n = obj.member(key);
     if (n && style.model != model) n->fail(std::string("only for \"model\": \"") + name + "\"");
     return n;
   };
   if (auto n = only_with("toon", NprModel::toon, "toon")) style.toon = parse_toon(*n, base_dir);
   if (auto n = only_with("gooch", NprModel::gooch, "gooch")) style.gooch = parse_gooch(*n);
   if (auto n = only_with("map", NprModel::map, "map")) style.map = parse_map(*n);
-  if (auto n = obj.get("art")) style.art = parse_art(*n);
+  if (auto n = obj.member("art")) style.art = parse_art(*n);
 }
 
 OutlineStyle parse_outline(const json::Node& node) {

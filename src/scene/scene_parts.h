@@ -24,7 +24,7 @@ Material parse_material(const json::Node& node, const std::string& name, const s
 // npr_parser.cpp: "model" values toon, gooch, map (false for any other);
 // the material keys "toon", "gooch", "map", "art"; an object's "outline".
 bool parse_npr_model(const json::Node& node, NprStyle& style);
-void parse_npr_keys(const json::Object& material, const std::filesystem::path& base_dir, NprStyle& style);
+void parse_npr_keys(const json::Node& material, const std::filesystem::path& base_dir, NprStyle& style);
 OutlineStyle parse_outline(const json::Node& node);
 
 struct ObjectDefaults {

@@ -6,12 +6,9 @@
 
 namespace valgus::shading {
 
-void shade_batch(ReflectionModel model, const NprStyle* npr, const SurfaceTerms& surface,
-                 std::span<const PreparedLight> lights, const glm::vec3& eye, const PointBatch& batch) {
-  if (!npr || npr->model == NprModel::none) {
-    illuminate_batch(model, surface, lights, eye, batch);
-    return;
-  }
+void shade_npr_batch(const NprStyle& style, const SurfaceTerms& surface, std::span<const PreparedLight> lights,
+                     const glm::vec3& eye, const PointBatch& batch) {
+  const NprStyle* npr = &style;
   const glm::vec3 sun = sun_direction(npr->map.sun_azimuth_deg, npr->map.sun_altitude_deg);
   for (std::size_t i = 0; i < batch.count; ++i) {
     const glm::vec3 p(batch.px[i], batch.py[i], batch.pz[i]), n(batch.nx[i], batch.ny[i], batch.nz[i]);
