@@ -82,5 +82,6 @@ void compute_vertex_tangents(Mesh& mesh, std::uint32_t texcoord = 0);
 // each of them, so that it is always drawn; degenerate triangles (two equal
 // corners) have no edges.
 void compute_edge_adjacency(Mesh& mesh);
+std::vector<MeshEdge> edge_adjacency(const Mesh& mesh);  // the same, returned
 
 }  // namespace valgus

@@ -278,6 +278,8 @@ void run(const RenderArgs& args) {
   RenderStats stats;
   TraceStats rays;
   std::vector<double> ms;
+  if (ray && scene.camera.orthographic)
+    throw Error(args.input + ": camera.projection: \"orthographic\" is for the rasterizer only (not --renderer ray)");
   if (ray) {
     ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {

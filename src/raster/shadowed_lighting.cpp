@@ -1,5 +1,7 @@
 #include "raster/shadowed_lighting.h"
 
+#include "shading/npr_batch.h"
+
 #include <vector>
 
 namespace valgus::raster {
@@ -7,6 +9,10 @@ namespace valgus::raster {
 void light_batch(const Frame& frame, std::uint32_t material, const shading::PointBatch& points, const float* gx,
                  const float* gy, const float* gz, const std::uint32_t* key) {
   const MaterialFrame& m = frame.materials[material];
+  if (m.npr && m.npr->model != NprModel::none) {
+    shading::shade_npr_batch(*m.npr, m.terms, frame.lights, frame.eye, points);
+    return;
+  }
   if (!frame.shadows) {
     shading::illuminate_batch(m.model, m.terms, frame.lights, frame.eye, points);
     return;

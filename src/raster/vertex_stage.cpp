@@ -18,8 +18,13 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   frame.background = scene.background;
   frame.lights = shading::prepare(scene.lights);
   frame.materials.clear();
-  for (const Material& m : scene.materials)
-    frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided});
+  bool stylised = false;  // some material needs the world position of every pixel (art, contours)
+  for (const Material& m : scene.materials) {
+    const bool npr = m.npr.model != NprModel::none || m.npr.art.style != ArtStyle::none;
+    stylised |= m.npr.art.style != ArtStyle::none || (m.npr.model == NprModel::map && m.npr.map.contour_interval > 0);
+    frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided, npr ? &m.npr : nullptr});
+  }
+  frame.stylised = stylised;
   if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
                                                           ReflectionModel::phong, false});
   frame.objects.clear();
@@ -42,7 +47,7 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   for (const MaterialFrame& m : frame.materials) double_sided |= m.double_sided;
   auto size = [vertices](std::vector<glm::vec3>& v, bool needed) { v.resize(needed ? vertices : 0); };
   frame.screen.resize(vertices);
-  size(frame.world_position, flat || phong);
+  size(frame.world_position, flat || phong || stylised);
   size(frame.world_normal, phong);
   size(frame.color_front, gouraud);
   size(frame.color_back, gouraud && double_sided);

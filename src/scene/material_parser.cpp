@@ -48,18 +48,25 @@ void parse_fresnel(const json::Object& obj, Material& m) {
 
 }  // namespace
 
-Material parse_material(const json::Node& node, const std::string& name) {
+Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir) {
   Material m;
   m.name = name;
   if (node.is_object()) {
-    if (auto n = node.member("model")) m.model = scene_values::reflection_model(*n);
+    // toon, gooch and map keep the Phong material terms (k_a, k_d, k_s, n).
+    if (auto n = node.member("model"); n && !parse_npr_model(*n, m.npr)) {
+      const std::string s = n->string();
+      if (s != "phong" && s != "blinn-phong" && s != "cook-torrance-1982" && s != "cook-torrance" && s != "gltf-pbr")
+        n->fail("unknown reflection model \"" + s +
+                "\" (expected one of: phong, blinn-phong, cook-torrance-1982, cook-torrance, gltf-pbr, toon, gooch, map)");
+      m.model = scene_values::reflection_model(*n);
+    }
   }
   // Keys every model reads, then each model's own.
   switch (m.model) {
     case ReflectionModel::phong:
     case ReflectionModel::blinn_phong: {
       const json::Object obj(node, {"model", "ambient", "diffuse", "specular", "shininess", "emission",
-                                    "double_sided", "mirror", "transmission", "ior"});
+                                    "double_sided", "mirror", "transmission", "ior", "toon", "gooch", "map", "art"});
       if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
       if (auto n = obj.get("specular")) m.specular = color(*n);
       if (auto n = obj.get("shininess")) m.shininess = scene_values::non_negative(*n);
@@ -111,6 +118,7 @@ Material parse_material(const json::Node& node, const std::string& name) {
       break;
     }
   }
+  parse_npr_keys(node, base_dir, m.npr);
   const json::Node& obj = node;
   if (auto n = obj.member("ambient")) m.ambient = color(*n);
   if (auto n = obj.member("emission")) m.emission = color(*n);

@@ -3,6 +3,8 @@
 // every reader must deliver (triangles, finite positions, usable normals).
 #include "scene/mesh_file.h"
 
+#include "geometry/height_field.h"
+#include "image/height_png.h"
 #include "scene/assimp_import.h"
 #include "scene/file_access.h"
 #include "scene/gltf_check.h"
@@ -66,6 +68,14 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
   MeshFile file;
   if (ext == ".ply") {
     file = read_ply(path, read_file(path, options), options.memory_limit());
+  } else if (ext == ".png") {
+    const HeightMap map = read_height_png(path);
+    // The grid mesh: a position and a normal per sample, two triangles per cell.
+    const double estimate = double(map.samples.size()) * (12 + 12 + 2 * 12);
+    if (estimate > double(options.memory_limit()))
+      throw Error(path + ": a " + std::to_string(map.width) + " x " + std::to_string(map.height) +
+                  " height map needs more than the memory limit");
+    file.mesh = height_field_mesh(map.width, map.height, map.samples);
   } else if (ext == ".gltf" || ext == ".glb") {
     const GltfData data = check_gltf(path, options);
     GltfTextures textures = read_gltf_textures(path, data);

@@ -166,7 +166,7 @@ const BadScene kBad[] = {
      {"objects[0].normals: unknown normal weighting \"smooth\" (expected one of: unit, area, angle)"}},
     {"UnknownModel", R"({"materials": {"m": {"model": "oren-nayar"}}})",
      {"materials.m.model: unknown reflection model \"oren-nayar\" (expected one of: phong, blinn-phong, "
-      "cook-torrance-1982, cook-torrance, gltf-pbr)"}},
+      "cook-torrance-1982, cook-torrance, gltf-pbr, toon, gooch, map)"}},
     // Microfacet materials (issue 10): each model's own keys and ranges.
     {"RoughnessAboveOne", R"({"materials": {"m": {"model": "gltf-pbr", "roughness": 1.5}}})",
      {"materials.m.roughness: must be in [0, 1], got 1.5"}},
@@ -186,6 +186,23 @@ const BadScene kBad[] = {
       "roughness, emission, double_sided, mirror, transmission)"}},
     {"UnknownDistribution", R"({"materials": {"m": {"model": "cook-torrance", "distribution": "phong"}}})",
      {"materials.m.distribution: unknown microfacet distribution \"phong\" (expected one of: beckmann, ggx)"}},
+    // Non-photorealistic styles.
+    {"ToonKeyWithoutToonModel", R"({"materials": {"m": {"model": "phong", "toon": {"bands": 3}}}})",
+     {"materials.m.toon: only for \"model\": \"toon\""}},
+    {"ToonBandsAndRamp", R"({"materials": {"m": {"model": "toon", "toon": {"bands": 3, "ramp": [[1, 1, 1]]}}}})",
+     {"materials.m.toon.ramp: give either bands or ramp, not both"}},
+    {"ToonZeroBands", R"({"materials": {"m": {"model": "toon", "toon": {"bands": 0}}}})",
+     {"materials.m.toon.bands: must be an integer from 1 to 256, got 0"}},
+    {"UnknownArtStyle", R"({"materials": {"m": {"art": {"style": "watercolour"}}}})",
+     {"materials.m.art.style: unknown art style \"watercolour\" (allowed: hatching, halftone)"}},
+    {"MapRampNotIncreasing", R"({"materials": {"m": {"model": "map", "map": {"ramp": [[1, [0, 0, 0]], [1, [1, 1, 1]]]}}}})",
+     {"materials.m.map.ramp[1][0]: heights must increase"}},
+    {"OrthoHeightWithoutOrtho", R"({"camera": {"height": 3}})",
+     {"camera.height: only for \"projection\": \"orthographic\""}},
+    {"OutlineHiddenValue", with_object(R"(, "outline": {"hidden": "dotted"})"),
+     {"objects[0].outline.hidden: expected \"none\" or \"dashed\", got \"dotted\""}},
+    {"OutlineZeroWidth", with_object(R"(, "outline": {"width": 0})"),
+     {"objects[0].outline.width: must be in (0, 64), got 0"}},
     // Objects and inline meshes.
     {"MissingMesh", R"({"objects": [{"shading": "flat"}]})", {"objects[0]: missing required key \"mesh\""}},
     {"ZeroScale", with_object(R"(, "scale": 0)"), {"objects[0].scale: scale factors must not be 0"}},
