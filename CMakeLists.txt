@@ -102,6 +102,25 @@ target_include_directories(valgus_cli PRIVATE src)
 target_compile_options(valgus_cli PRIVATE -Wall -Wextra)
 target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb SDL2::SDL2)
 
+# The Python module `import valgus` (python/, docs/python.md): the C++ core
+# _valgus beside the package's Python files in build/python/valgus, so that
+# PYTHONPATH=build/python imports it. The library is position-independent
+# so that the module (a shared object) can link it.
+find_package(pybind11 CONFIG REQUIRED)
+set_target_properties(valgus PROPERTIES POSITION_INDEPENDENT_CODE ON)
+file(GLOB VALGUS_PYTHON_SOURCES CONFIGURE_DEPENDS python/*.cpp)
+pybind11_add_module(valgus_python ${VALGUS_PYTHON_SOURCES})
+set_target_properties(valgus_python PROPERTIES OUTPUT_NAME _valgus
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/valgus)
+target_include_directories(valgus_python PRIVATE src python)
+target_compile_options(valgus_python PRIVATE -Wall -Wextra)
+target_link_libraries(valgus_python PRIVATE valgus)
+file(GLOB VALGUS_PYTHON_FILES CONFIGURE_DEPENDS python/valgus/*.py)
+foreach(file ${VALGUS_PYTHON_FILES})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${CMAKE_BINARY_DIR}/python/valgus/${name} COPYONLY)
+endforeach()
+
 option(VALGUS_TESTS "Build the tests" ON)
 if(VALGUS_TESTS)
   enable_testing()
@@ -120,6 +139,11 @@ if(VALGUS_TESTS)
   # where Xvfb, xdotool or ImageMagick is missing.
   add_test(NAME view_xvfb COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/view)
+  # The Python module's tests (tests/python, pytest) against the module just built.
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};VALGUS_BINARY=$<TARGET_FILE:valgus_cli>")
   set_tests_properties(view_xvfb PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "viewer tests skipped"
     ENVIRONMENT "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

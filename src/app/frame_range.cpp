@@ -83,23 +83,17 @@ std::string frame_path(const std::string& pattern, int frame) {
   return out;
 }
 
-void render_frame_range(Scene& scene, const FrameRange& range, const std::string& pattern,
-                        const RenderOptions& options, bool exr_half) {
-  const bool linear = image_format(pattern) == ImageFormat::exr;
-  Renderer renderer(options);
+void for_each_frame(Scene& scene, const FrameRange& range, const std::string& pattern,
+                    const std::function<void(const Scene&, const std::string&)>& render) {
   const Camera camera = scene.camera;
-  Image image;
-  SrgbImage codes;
-  for (int frame = range.first; frame <= range.last; ++frame) {
-    scene.camera = camera_at_frame(camera, scene.camera_animation, frame);
-    const std::string path = frame_path(pattern, frame);
-    if (linear) {
-      renderer.render(scene, image);
-      write_image(path, image, {exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-    } else {
-      renderer.render(scene, codes);
-      write_image(path, codes);
+  try {
+    for (int frame = range.first; frame <= range.last; ++frame) {
+      scene.camera = camera_at_frame(camera, scene.camera_animation, frame);
+      render(scene, frame_path(pattern, frame));
     }
+  } catch (...) {
+    scene.camera = camera;
+    throw;
   }
   scene.camera = camera;
 }

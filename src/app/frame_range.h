@@ -1,10 +1,9 @@
 #pragma once
 // `render --frames A:B`: which frames, the numbered file names, and the loop
-// that renders them (one Renderer, so the frames after the first allocate
-// nothing).
-#include <valgus/render.h>
+// over them (the rendering itself is render_command's, as for a still).
 #include <valgus/scene.h>
 
+#include <functional>
 #include <string>
 
 namespace valgus::app {
@@ -24,10 +23,10 @@ void check_frame_pattern(const std::string& pattern);
 // The pattern with the frame number in place of its conversion.
 std::string frame_path(const std::string& pattern, int frame);
 
-// Renders every frame of `range` of `scene`'s animated camera to
-// frame_path(pattern, frame), each written atomically. The scene's camera is
-// moved frame by frame (no copy of the meshes) and put back at the end.
-void render_frame_range(Scene& scene, const FrameRange& range, const std::string& pattern,
-                        const RenderOptions& options, bool exr_half);
+// Calls render(scene with frame f's camera, frame_path(pattern, f)) for every
+// frame f of `range` of the scene's animated camera. The camera is moved
+// frame by frame in place (no copy of the meshes) and put back at the end.
+void for_each_frame(Scene& scene, const FrameRange& range, const std::string& pattern,
+                    const std::function<void(const Scene&, const std::string&)>& render);
 
 }  // namespace valgus::app

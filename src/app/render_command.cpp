@@ -112,17 +112,11 @@ std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, con
 
 void run(const RenderArgs& args) {
   const std::string stem = std::filesystem::path(args.input).stem().string();
-  if (!args.frames.empty()) {
-    const FrameRange range = parse_frame_range(args.frames);
-    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
-    check_frame_pattern(pattern);
-    Scene scene = is_model_file(args.input) ? load_model_scene(args.input) : load_scene(args.input);
-    if (args.width) scene.width = args.width;
-    if (args.height) scene.height = args.height;
-    render_frame_range(scene, range, pattern, {args.threads}, args.exr_half);
-    return;
-  }
-  const std::string output = args.output.empty() ? stem + ".png" : args.output;
+  // With --frames the output is a pattern of numbered files.
+  const bool frames = !args.frames.empty();
+  const std::string output = args.output.empty() ? stem + (frames ? "_%04d.png" : ".png") : args.output;
+  const FrameRange range = frames ? parse_frame_range(args.frames) : FrameRange{};
+  if (frames) check_frame_pattern(output);
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr;
@@ -139,7 +133,19 @@ void run(const RenderArgs& args) {
   TraceStats rays;
   std::vector<double> ms;
   const bool ray = args.renderer == "ray";
-  if (ray) {
+  if (frames) {
+    for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
+      if (ray) {
+        trace_frames(args, frame, path, rays);
+      } else if (linear) {
+        Image image;
+        render_frames(args, frame, path, image, stats, timeout);
+      } else {
+        SrgbImage image;
+        render_frames(args, frame, path, image, stats, timeout);
+      }
+    });
+  } else if (ray) {
     ms = trace_frames(args, scene, output, rays);
   } else if (linear) {
     Image image;

@@ -12,6 +12,8 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("input", args->input, "scene or mesh file")->required();
   cmd->add_option("--screenshot", args->screenshot, "file the P key writes (default <input stem>-view.png)");
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing; H toggles shadows)")
+      ->check(CLI::IsMember({"raster", "ray"}));
   cmd->callback([args] { run_viewer(*args); });
 }
 

@@ -16,6 +16,7 @@
 #include <valgus/error.h>
 #include <valgus/render.h>
 #include <valgus/scene_io.h>
+#include <valgus/trace.h>
 
 #include <SDL.h>
 #include <nlohmann/json.hpp>
@@ -155,12 +156,27 @@ class Viewer {
     dirty_ = true;
   }
 
+  bool ray() const { return args_.renderer == "ray"; }
+
   void draw() {
     const auto start = std::chrono::steady_clock::now();
-    RenderStats stats;
-    renderer_.render(scene_->shown(), frame_, &stats);
+    if (ray()) {
+      if (!tracer_) {
+        TraceOptions options;
+        options.threads = args_.threads;
+        options.all_shadows = shadows_;
+        tracer_ = std::make_unique<RayTracer>(options);
+      }
+      tracer_->render(scene_->shown(), linear_);
+      frame_ = to_srgb(linear_);
+      triangles_ = 0;
+      for (const Object& o : scene_->shown().objects) triangles_ += scene_->shown().meshes[o.mesh].triangles.size();
+    } else {
+      RenderStats stats;
+      renderer_.render(scene_->shown(), frame_, &stats);
+      triangles_ = stats.triangles_in;
+    }
     frame_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    triangles_ = stats.triangles_in;
     dirty_ = false;
     present_ = true;
   }
@@ -188,6 +204,7 @@ class Viewer {
     if (!error_.empty()) return t + " | ERROR: " + error_;
     t += " | shading " + (settings_.shading ? shading_name(*settings_.shading) : std::string("file"));
     t += " | model " + (settings_.model ? model_name(*settings_.model) : std::string("file"));
+    if (ray()) t += std::string(" | ray, shadows ") + (shadows_ ? "all" : "file");
     if (scene_ && scene_->light_count()) {
       t += " | lights";
       for (std::size_t i = 0; i < scene_->light_count(); ++i) {
@@ -212,10 +229,12 @@ class Viewer {
   }
 
   // The displayed frame is what `valgus render` writes for this camera and
-  // size: the same Renderer into the same 8-bit target, the same writer.
+  // size: the same Renderer into the same 8-bit target (or the same traced
+  // float image), the same writer.
   void screenshot() {
     try {
-      write_image(screenshot_, frame_);
+      if (ray()) write_image(screenshot_, linear_);
+      else write_image(screenshot_, frame_);
       const Scene& s = scene_->shown();
       const nlohmann::json line = {{"screenshot", screenshot_}, {"width", s.width}, {"height", s.height},
                                    {"camera", camera_json(s.camera)}};
@@ -242,6 +261,13 @@ class Viewer {
       case SDLK_s: settings_.shading = next_shading(settings_.shading); change_settings(); break;
       case SDLK_m: settings_.model = next_model(settings_.model); change_settings(); break;
       case SDLK_p: case SDLK_F12: screenshot(); break;
+      case SDLK_h:
+        if (ray()) {
+          shadows_ = !shadows_;
+          tracer_.reset();  // its options are fixed at construction
+          dirty_ = true;
+        }
+        break;
       default:
         if (key.keysym.sym >= SDLK_1 && key.keysym.sym <= SDLK_9) {
           const std::size_t i = key.keysym.sym - SDLK_1;
@@ -290,6 +316,9 @@ class Viewer {
   std::unique_ptr<ViewScene> scene_;
   std::unique_ptr<FileWatch> watch_;
   ViewSettings settings_;
+  std::unique_ptr<RayTracer> tracer_;
+  bool shadows_ = false;  // ray: every light casts shadows (else the file's `shadows`)
+  Image linear_;     // ray: the traced frame, linear
   SrgbImage frame_;  // the last good frame
   std::string error_;
   bool dirty_ = true, present_ = true;

@@ -9,6 +9,7 @@ struct ViewArgs {
   std::string input;       // scene file or mesh file
   std::string screenshot;  // where the screenshot key writes (default <stem>-view.png)
   int threads = 0;
+  std::string renderer = "raster";  // or "ray": the Whitted ray tracer
 };
 
 // Returns when the window is closed. Throws valgus::Error if no window can be

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace valgus::testing {
 
@@ -70,9 +71,10 @@ inline RenderRun run_render(const std::filesystem::path& cwd, const std::string&
 
 inline std::string source_path(const std::string& relative) { return std::string(VALGUS_SOURCE_DIR) + "/" + relative; }
 
-// A fresh empty folder for one test's files.
+// A fresh empty folder for one test's files, per process: test runs of
+// several checkouts at once must not share it.
 inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("valgus-test-" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("valgus-test-" + name + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

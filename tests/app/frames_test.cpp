@@ -57,6 +57,17 @@ TEST(RenderFrames, DefaultNamesAndATurntableThatComesBackRound) {
   EXPECT_NE(read_bytes(dir / "turn_0001.png"), read_bytes(dir / "turn_0000.png"));
 }
 
+TEST(RenderFrames, TheRayTracerRendersFramesAsItRendersStills) {
+  const fs::path dir = testing::temp_dir("frames-ray");
+  testing::write_bytes(dir / "anim.json",
+                       scene(R"("animation": {"camera_keys": [{"frame": 0, "eye": [0, 0, 4]}, {"frame": 1, "eye": [4, 0, 0]}]})"));
+  ASSERT_EQ(run_render(dir, "anim.json --renderer ray --quiet --frames 0:1 -o 'r%d.png'").status, 0);
+  testing::write_bytes(dir / "still.json", scene(R"("camera": {"eye": [4, 0, 0]})"));
+  ASSERT_EQ(run_render(dir, "still.json --renderer ray --quiet -o still.png").status, 0);
+  EXPECT_EQ(read_bytes(dir / "r1.png"), read_bytes(dir / "still.png"));
+  EXPECT_NE(read_bytes(dir / "r0.png"), read_bytes(dir / "still.png"));
+}
+
 TEST(RenderFrames, MisuseIsOneLineAndExitTwoBeforeAnyFile) {
   const fs::path dir = testing::temp_dir("frames-misuse");
   testing::write_bytes(dir / "s.json", scene(R"("camera": {"eye": [0, 0, 3]})"));

@@ -125,15 +125,27 @@ def display():
 class Viewer:
     """One `valgus view` process and its window."""
 
-    def __init__(self, display, tmp_path, scene_file):
+    def __init__(self, display, tmp_path, scene_file, extra=()):
         self.env = dict(os.environ, DISPLAY=display)
         self.env.pop("WAYLAND_DISPLAY", None)
         self.shot = tmp_path / "shot.png"
         self.out = open(tmp_path / "view.out", "w+")
         self.err = open(tmp_path / "view.err", "w+")
-        self.process = subprocess.Popen([VALGUS, "view", str(scene_file), "--threads", "1",
-                                         "--screenshot", str(self.shot)], env=self.env,
-                                        stdout=self.out, stderr=self.err)
+        command = [VALGUS, "view", str(scene_file), "--threads", "1", "--screenshot", str(self.shot), *extra]
+        # Xvfb resets itself when its last client leaves (the previous
+        # viewer); a viewer connecting during that moment finds no display
+        # and exits at once with that error. Then, and only then, start again.
+        for attempt in range(5):
+            self.process = subprocess.Popen(command, env=self.env, stdout=self.out, stderr=self.err)
+            try:
+                self.process.wait(timeout=0.5)
+            except subprocess.TimeoutExpired:
+                break
+            if "no display" not in self.stderr():
+                break
+            self.err.seek(0)
+            self.err.truncate()
+            time.sleep(0.2)
         self.window = wait_for(self._find_window, "the viewer's window")
         wait_for(lambda: "triangles" in self.title() or "ERROR" in self.title(),
                  lambda: "the first frame (title %r, stderr %r)" % (self.title(), self.stderr()))
@@ -188,7 +200,8 @@ class Viewer:
 
     def close(self):
         if self.process.poll() is None:
-            # Key down alone: the window is gone before a key up could reach it.
+            # Key down alone (sent to the window, not the server's keyboard):
+            # the window is gone before a key up could reach it.
             subprocess.run(["xdotool", "keydown", "--window", self.window, "q"], env=self.env,
                            capture_output=True, timeout=WAIT)
             try:
@@ -309,6 +322,33 @@ def test_a_broken_scene_shows_its_error_and_keeps_the_last_good_frame(viewer, tm
     write_json(tmp_path / "scene.json", scene())
     viewer.wait_pixels(good, "the repaired scene")
     assert "ERROR" not in viewer.title()
+
+
+def test_ray_tracer_in_the_window_and_its_shadow_key(display, tmp_path):
+    shutil.copy(SPHERE, tmp_path / "sphere.obj")
+    # A floor under the sphere, so that shadows show.
+    s = scene()
+    s["objects"].append({"mesh": {"positions": [[-3, -1, -3], [3, -1, -3], [3, -1, 3], [-3, -1, 3]],
+                                  "triangles": [[0, 2, 1], [0, 3, 2]]}, "material": "m"})
+    write_json(tmp_path / "scene.json", s)
+    v = Viewer(display, tmp_path, tmp_path / "scene.json", ["--renderer", "ray"])
+    try:
+        def traced(*flags):
+            out = tmp_path / "traced.png"
+            subprocess.run([VALGUS, "render", str(tmp_path / "scene.json"), "--renderer", "ray", "--quiet",
+                            *flags, "-o", str(out)], check=True, timeout=WAIT)
+            return out.read_bytes()
+        assert "ray, shadows file" in v.title()
+        v.screenshot()
+        assert v.shot.read_bytes() == traced()
+        v.key("h")
+        wait_for(lambda: "shadows all" in v.title(), "shadows on")
+        v.screenshot()
+        shadowed = traced("--shadows")
+        assert v.shot.read_bytes() == shadowed and shadowed != traced()
+    finally:
+        v.close()
+    assert v.process.returncode == 0, v.stderr()
 
 
 def test_no_display_is_one_line_and_exit_1(tmp_path):
