@@ -245,18 +245,9 @@ void run(const RenderArgs& args) {
   options.allow_outside_paths = args.allow_outside_paths;
   options.max_memory = args.max_memory;
   options.crease_deg = args.crease_deg;
-  if (!args.frames.empty()) {
-    const FrameRange range = parse_frame_range(args.frames);
-    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
-    check_frame_pattern(pattern);
-    Scene scene = load_input(args, options);
-    check_image_memory(pattern, scene, image_format(pattern) == ImageFormat::exr, options);
-    // The camera moves, the geometry does not: one Embree scene serves every frame's shadows.
-    const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
-    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half);
-    return;
-  }
-  const bool to_stdout = args.output == "-";
+  // With --frames the output is a pattern of numbered files.
+  const bool frames = !args.frames.empty();
+  const bool to_stdout = !frames && args.output == "-";
   if (to_stdout && args.format.empty())
     throw CLI::ValidationError("-o -", "writing to stdout needs --format png, ppm or exr");
   // -o -: the image is written to a private temporary file, then copied to stdout.
@@ -264,14 +255,17 @@ void run(const RenderArgs& args) {
       to_stdout ? std::filesystem::temp_directory_path() /
                       ("valgus-stdout-" + std::to_string(::getpid()) + "." + args.format)
                 : std::filesystem::path();
-  const std::string output = to_stdout ? temporary.string()
-                             : args.output.empty() ? (args.input == "-" ? "stdin" : stem) + ".png"
-                                                   : args.output;
+  const std::string output =
+      to_stdout ? temporary.string()
+      : args.output.empty() ? (args.input == "-" ? "stdin" : stem) + (frames ? "_%04d.png" : ".png")
+                            : args.output;
+  const FrameRange range = frames ? parse_frame_range(args.frames) : FrameRange{};
+  if (frames) check_frame_pattern(output);
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
   RenderTimeout timeout(args.timeout_s);
-  const Scene scene = load_input(args, options);
+  Scene scene = load_input(args, options);
   const bool ray = args.renderer == "ray";
   check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
@@ -280,7 +274,20 @@ void run(const RenderArgs& args) {
   std::vector<double> ms;
   if (ray && scene.camera.orthographic)
     throw Error(args.input + ": camera.projection: \"orthographic\" is for the rasterizer only (not --renderer ray)");
-  if (ray) {
+  if (frames) {
+    // Each frame as a still: the same renderer, shadows, tone mapping and writer.
+    for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
+      if (ray) {
+        trace_frames(args, frame, path, rays, timeout);
+      } else if (linear) {
+        Image image;
+        render_frames(args, frame, path, image, stats, timeout);
+      } else {
+        SrgbImage image;
+        render_frames(args, frame, path, image, stats, timeout);
+      }
+    });
+  } else if (ray) {
     ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {
     Image image;
@@ -302,7 +309,7 @@ void run(const RenderArgs& args) {
                  "valgus: warning: nothing visible: all %s triangles were culled (back-facing, degenerate or "
                  "outside the view); check the camera (--eye, --target, --orbit)\n",
                  grouped(stats.triangles_in).c_str());
-  if (!args.quiet && !args.stats_json) {
+  if (!args.quiet && !args.stats_json && !frames) {
     char line[256];
     const std::uint64_t triangles = triangle_count(scene);
     std::snprintf(line, sizeof line, "wrote %s (%d×%d, %s triangle%s, %.1f ms)\n",
@@ -380,12 +387,11 @@ void add_render_command(CLI::App& app) {
                   "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
       ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
-      ->check(CLI::IsMember({"raster", "ray"}))
-      ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
+      ->check(CLI::IsMember({"raster", "ray"}));
   cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")
-      ->check(CLI::Range(-64.0, 64.0))->excludes("--frames");
+      ->check(CLI::Range(-64.0, 64.0));
   cmd->add_option("--tonemap", args->tonemap, "none (default: exact), aces, agx or khronos-neutral (docs/shading.md)")
-      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}))->excludes("--frames");
+      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}));
   cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
   cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));
