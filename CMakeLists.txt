@@ -71,16 +71,17 @@ add_custom_command(OUTPUT ${VALGUS_EMBEDDED_DATA}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   DEPENDS ${VALGUS_DATA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   COMMENT "Compiling data/ into the library")
-# Compiled once into libvalgus.a and, with VALGUS_SHARED (position-
-# independent objects, so a second full compile), also libvalgus.so
-# (docs/design.md, "Installing").
+# Compiled once into libvalgus.a and, with VALGUS_SHARED, also libvalgus.so
+# (docs/design.md, "Installing"). The objects are position-independent, as
+# the Python module (a shared object that links them) needs, so the shared
+# library costs no second compile.
 option(VALGUS_SHARED "Also build the shared libvalgus.so" OFF)
 add_library(valgus_objects OBJECT ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
+set_target_properties(valgus_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(valgus STATIC $<TARGET_OBJECTS:valgus_objects>)
 set_target_properties(valgus PROPERTIES EXPORT_NAME valgus_static)
 set(VALGUS_LIBRARIES valgus)
 if(VALGUS_SHARED)
-  set_target_properties(valgus_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_library(valgus_shared SHARED $<TARGET_OBJECTS:valgus_objects>)
   set_target_properties(valgus_shared PROPERTIES OUTPUT_NAME valgus EXPORT_NAME valgus
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
@@ -126,10 +127,9 @@ target_link_libraries(valgus_cli PRIVATE valgus CLI11::CLI11 nlohmann_json::nloh
 
 # The Python module `import valgus` (python/, docs/python.md): the C++ core
 # _valgus beside the package's Python files in build/python/valgus, so that
-# PYTHONPATH=build/python imports it. The library is position-independent
-# so that the module (a shared object) can link it.
+# PYTHONPATH=build/python imports it. The library's objects are
+# position-independent (above) so that the module can link them.
 find_package(pybind11 CONFIG REQUIRED)
-set_target_properties(valgus PROPERTIES POSITION_INDEPENDENT_CODE ON)
 file(GLOB VALGUS_PYTHON_SOURCES CONFIGURE_DEPENDS python/*.cpp)
 pybind11_add_module(valgus_python ${VALGUS_PYTHON_SOURCES})
 set_target_properties(valgus_python PROPERTIES OUTPUT_NAME _valgus
