@@ -202,8 +202,10 @@ TEST(FirstUse, GltfExtensions) {
                            gltf.substr(brace + 1));
   const auto required = run_render(dir, "required.gltf -o required.png");
   EXPECT_EQ(required.status, 1);
-  EXPECT_NE(required.err.find("KHR_draco_mesh_compression is required by the file but not supported"), std::string::npos)
-      << required.err;
+  // One line naming the required extension and that valgus cannot draw it.
+  EXPECT_NE(required.err.find("extensionsRequired[0]: KHR_draco_mesh_compression"), std::string::npos) << required.err;
+  EXPECT_NE(required.err.find("is not supported"), std::string::npos) << required.err;
+  EXPECT_EQ(std::count(required.err.begin(), required.err.end(), '\n'), 1) << required.err;
   EXPECT_FALSE(fs::exists(dir / "required.png"));
 }
 
