@@ -93,6 +93,13 @@ struct CameraAnimation {
   std::vector<CameraKey> keys;
 };
 
+// How the rasterizer answers shadows (docs/design.md, "Shadow maps"):
+// Embree occlusion rays, exact per shaded point, or depth maps rendered from
+// each light. The ray tracer always traces rays.
+enum class ShadowMethod { ray, map };
+inline constexpr int kDefaultShadowMapSize = 2048;  // texels along a map's side
+inline constexpr int kMinShadowMapSize = 16, kMaxShadowMapSize = 8192;
+
 struct Scene {
   int width = 640;
   int height = 480;
@@ -101,6 +108,8 @@ struct Scene {
   CameraAnimation camera_animation;
   glm::vec3 ambient{0, 0, 0};  // A
   std::vector<Light> lights;
+  ShadowMethod shadow_method = ShadowMethod::ray;
+  int shadow_map_size = kDefaultShadowMapSize;
   std::vector<Material> materials;
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;  // TextureRef::index points here

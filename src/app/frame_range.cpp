@@ -84,7 +84,8 @@ std::string frame_path(const std::string& pattern, int frame) {
 }
 
 void render_frame_range(Scene& scene, const FrameRange& range, const std::string& pattern,
-                        const RenderOptions& options, bool exr_half) {
+                        const RenderOptions& options, bool exr_half,
+                        const std::function<void(const Scene&)>& camera_moved) {
   const bool linear = image_format(pattern) == ImageFormat::exr;
   Renderer renderer(options);
   const Camera camera = scene.camera;
@@ -92,6 +93,7 @@ void render_frame_range(Scene& scene, const FrameRange& range, const std::string
   SrgbImage codes;
   for (int frame = range.first; frame <= range.last; ++frame) {
     scene.camera = camera_at_frame(camera, scene.camera_animation, frame);
+    if (camera_moved) camera_moved(scene);
     const std::string path = frame_path(pattern, frame);
     if (linear) {
       renderer.render(scene, image);

@@ -5,6 +5,7 @@
 #include <valgus/render.h>
 #include <valgus/scene.h>
 
+#include <functional>
 #include <string>
 
 namespace valgus::app {
@@ -26,8 +27,11 @@ std::string frame_path(const std::string& pattern, int frame);
 
 // Renders every frame of `range` of `scene`'s animated camera to
 // frame_path(pattern, frame), each written atomically. The scene's camera is
-// moved frame by frame (no copy of the meshes) and put back at the end.
+// moved frame by frame (no copy of the meshes) and put back at the end;
+// camera_moved (if set) is told before each frame is rendered (shadow maps
+// fitted to the view follow it).
 void render_frame_range(Scene& scene, const FrameRange& range, const std::string& pattern,
-                        const RenderOptions& options, bool exr_half);
+                        const RenderOptions& options, bool exr_half,
+                        const std::function<void(const Scene&)>& camera_moved = {});
 
 }  // namespace valgus::app

@@ -9,6 +9,7 @@
 #include "app/progress_bar.h"
 #include "app/render_timeout.h"
 #include "io/input_file.h"
+#include "raster/shadow_maps.h"
 #include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
@@ -47,6 +48,8 @@ struct RenderArgs {
   std::string frames;  // "A:B", empty for a still
   std::string renderer = "raster";
   bool shadows = false;
+  std::string shadow_method;  // the rasterizer's: "ray" or "map"; empty: the scene's
+  int shadow_map_size = 0;     // 0: the scene's
   int shadow_samples = 16;
   int spp = 1;
   int max_depth = 8;
@@ -74,17 +77,43 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-// Renders args.repeat frames into `image` and writes the last one; returns
-// each frame's time in ms.
-// The rasterizer's shadows come from Embree occlusion rays: built here, once
-// per scene, handed to the Renderer through RenderOptions (raster/ never
-// includes trace/).
-std::unique_ptr<trace::EmbreeVisibility> raster_shadows(const RenderArgs& args, const Scene& scene) {
+// The rasterizer's shadows: Embree occlusion rays or the rasterizer's own
+// shadow maps (--shadow-method), built here once per scene and handed to the
+// Renderer through RenderOptions (raster/ never includes trace/). Shadow
+// maps follow the camera (a directional light's map is fitted to the view):
+// update() again after it moves.
+struct RasterShadows {
+  std::unique_ptr<trace::EmbreeVisibility> rays;
+  std::unique_ptr<raster::ShadowMaps> maps;
+  const shading::LightVisibility* get() const {
+    return rays ? static_cast<const shading::LightVisibility*>(rays.get()) : maps.get();
+  }
+  void update(const Scene& scene) {
+    if (rays) rays->update(scene);
+    if (maps) maps->update(scene);
+  }
+};
+
+RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const LoadOptions& options) {
   bool any = args.shadows;
   for (const Light& l : scene.lights) any |= l.shadows;
-  if (!any) return nullptr;
-  auto shadows = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
-  shadows->update(scene);
+  RasterShadows shadows;
+  if (!any) return shadows;
+  const bool map = args.shadow_method.empty() ? scene.shadow_method == ShadowMethod::map : args.shadow_method == "map";
+  const int size = args.shadow_map_size ? args.shadow_map_size : scene.shadow_map_size;
+  if (map) {
+    // Float depths: 4 bytes a texel, each map held for the whole frame.
+    const double bytes = 4.0 * size * size * raster::shadow_map_count(scene.lights, args.shadows);
+    if (bytes > static_cast<double>(options.memory_limit()))
+      throw Error("--shadow-map-size: " + std::to_string(raster::shadow_map_count(scene.lights, args.shadows)) +
+                  " shadow maps of " + std::to_string(size) + " x " + std::to_string(size) + " need about " +
+                  format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
+                  format_bytes(options.memory_limit()) + " (--max-memory)");
+    shadows.maps = std::make_unique<raster::ShadowMaps>(args.shadows, size, args.threads);
+  } else {
+    shadows.rays = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
+  }
+  shadows.update(scene);
   return shadows;
 }
 
@@ -102,9 +131,10 @@ std::vector<double> timed_frames(int repeat, Frame&& frame) {
 }
 
 template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
+std::vector<double> render_frames(const RenderArgs& args, const LoadOptions& options, const Scene& scene,
+                                  const std::string& output, Target& image,
                                   RenderStats& stats, RenderTimeout& timeout) {
-  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+  const RasterShadows shadows = raster_shadows(args, scene, options);
   Renderer renderer({args.threads, shadows.get()});
   const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
   timeout.start_writing();
@@ -143,8 +173,9 @@ void run(const RenderArgs& args) {
     if (args.height) scene.height = args.height;
     check_image_memory(pattern, scene, image_format(pattern) == ImageFormat::exr, options);
     // The camera moves, the geometry does not: one Embree scene serves every frame's shadows.
-    const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
-    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half);
+    RasterShadows shadows = raster_shadows(args, scene, options);
+    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half,
+                       [&](const Scene& moved) { if (shadows.maps) shadows.maps->update(moved); });
     return;
   }
   const std::string output = args.output.empty() ? stem + ".png" : args.output;
@@ -165,10 +196,10 @@ void run(const RenderArgs& args) {
     ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {
     Image image;
-    ms = render_frames(args, scene, output, image, stats, timeout);
+    ms = render_frames(args, options, scene, output, image, stats, timeout);
   } else {
     SrgbImage image;
-    ms = render_frames(args, scene, output, image, stats, timeout);
+    ms = render_frames(args, options, scene, output, image, stats, timeout);
   }
 
   if (args.stats_json) {
@@ -226,6 +257,12 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"raster", "ray"}))
       ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
   cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-method", args->shadow_method,
+                  "rasterizer's shadows: ray (Embree occlusion rays, exact) or map (shadow maps); "
+                  "default: the scene's \"shadow_method\", else ray")
+      ->check(CLI::IsMember({"ray", "map"}));
+  cmd->add_option("--shadow-map-size", args->shadow_map_size, "texels along each side of a shadow map (default: the scene's \"shadow_map_size\", else 2048)")
+      ->check(CLI::Range(kMinShadowMapSize, kMaxShadowMapSize));
   cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));
   cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")

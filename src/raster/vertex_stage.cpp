@@ -10,12 +10,13 @@
 
 namespace valgus::raster {
 
-void prepare_frame(const Scene& scene, Frame& frame) {
-  frame.width = scene.width;
-  frame.height = scene.height;
-  frame.view_projection = projection_matrix(scene.camera, scene.width, scene.height) * view_matrix(scene.camera);
-  frame.eye = scene.camera.eye;
+void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
+  frame.width = view.width;
+  frame.height = view.height;
+  frame.view_projection = view.view_projection;
+  frame.eye = view.eye;
   frame.background = scene.background;
+  frame.shadows = view.shadows;
   frame.lights = shading::prepare(scene.lights);
   frame.materials.clear();
   for (const Material& m : scene.materials)
@@ -27,8 +28,8 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   std::uint64_t triangles = 0;
   for (const Object& object : scene.objects) {
     const Mesh& mesh = scene.meshes[object.mesh];
-    frame.objects.push_back({&mesh, object.model, frame.view_projection * object.model, object.shading,
-                             object.material, vertices, triangles});
+    frame.objects.push_back({&mesh, object.model, frame.view_projection * object.model,
+                             view.depth_only ? ShadingMode::flat : object.shading, object.material, vertices, triangles});
     vertices += static_cast<std::uint32_t>(mesh.positions.size());
     triangles += mesh.triangles.size();
   }
@@ -42,7 +43,7 @@ void prepare_frame(const Scene& scene, Frame& frame) {
   for (const MaterialFrame& m : frame.materials) double_sided |= m.double_sided;
   auto size = [vertices](std::vector<glm::vec3>& v, bool needed) { v.resize(needed ? vertices : 0); };
   frame.screen.resize(vertices);
-  size(frame.world_position, flat || phong);
+  size(frame.world_position, (flat || phong) && !view.depth_only);
   size(frame.world_normal, phong);
   size(frame.color_front, gouraud);
   size(frame.color_back, gouraud && double_sided);

@@ -2,14 +2,15 @@
 // Vertex processing: object -> world -> clip space, and Gouraud's per-vertex
 // lighting.
 #include "raster/frame.h"
+#include "raster/pipeline.h"
 
 #include <valgus/scene.h>
 
 namespace valgus::raster {
 
-// Builds the frame's constants (lights, materials, objects) and sizes its
-// vertex arrays.
-void prepare_frame(const Scene& scene, Frame& frame);
+// Builds the frame's constants (lights, materials, objects) for `view` and
+// sizes its vertex arrays.
+void prepare_frame(const Scene& scene, const View& view, Frame& frame);
 
 // Transforms and lights vertices [first, last) of object `o`.
 // vertex_material: each vertex's material, for meshes with per-triangle

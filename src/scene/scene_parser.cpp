@@ -20,13 +20,17 @@ void check_count(const json::Node& node, std::size_t limit, const char* what) {
   }
 }
 
-int image_side(const json::Node& node) {
+int integer_from(const json::Node& node, int lo, int hi) {
   const std::int64_t v = node.integer();
-  if (v < 1 || v > kMaxImageSide) {
-    node.fail("must be an integer from 1 to " + std::to_string(kMaxImageSide) + ", got " + std::to_string(v));
+  if (v < lo || v > hi) {
+    node.fail("must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+              std::to_string(v));
   }
   return static_cast<int>(v);
 }
+
+int image_side(const json::Node& node) { return integer_from(node, 1, kMaxImageSide); }
+int shadow_map_size(const json::Node& node) { return integer_from(node, kMinShadowMapSize, kMaxShadowMapSize); }
 
 void parse_image(const json::Node& node, Scene& scene) {
   const json::Object obj(node, {"width", "height", "background"});
@@ -41,12 +45,14 @@ Scene parse_scene(const std::string& json_text, const std::string& origin, const
   const json::Json doc = json::parse(json_text, origin);
   const json::Node root(doc, "", origin);
   const json::Object top(root, {"image", "camera", "ambient", "shading", "normals", "lights", "materials",
-                                "objects", "animation"});
+                                "objects", "animation", "shadow_method", "shadow_map_size"});
   Scene scene;
   if (auto n = top.get("image")) parse_image(*n, scene);
   if (auto n = top.get("camera")) scene.camera = scene_parts::parse_camera(*n, scene.camera);
   if (auto n = top.get("animation")) scene.camera_animation = scene_parts::parse_animation(*n, scene.camera);
   if (auto n = top.get("ambient")) scene.ambient = scene_values::color(*n);
+  if (auto n = top.get("shadow_method")) scene.shadow_method = scene_values::shadow_method(*n);
+  if (auto n = top.get("shadow_map_size")) scene.shadow_map_size = shadow_map_size(*n);
 
   scene_parts::ObjectDefaults defaults;
   if (auto n = top.get("shading")) defaults.shading = scene_values::shading_mode(*n);

@@ -75,6 +75,12 @@ NormalWeighting normal_weighting(const json::Node& node) {
   return choose(node, "normal weighting", kChoices);
 }
 
+ShadowMethod shadow_method(const json::Node& node) {
+  static constexpr std::array<std::pair<std::string_view, ShadowMethod>, 2> kChoices{{
+      {"ray", ShadowMethod::ray}, {"map", ShadowMethod::map}}};
+  return choose(node, "shadow method", kChoices);
+}
+
 ReflectionModel reflection_model(const json::Node& node) {
   static constexpr std::array<std::pair<std::string_view, ReflectionModel>, 2> kChoices{{
       {"phong", ReflectionModel::phong}, {"blinn-phong", ReflectionModel::blinn_phong}}};

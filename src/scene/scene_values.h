@@ -20,6 +20,7 @@ float in_range(const json::Node& node, float lo, float hi, bool open);
 
 ShadingMode shading_mode(const json::Node& node);           // "flat" | "gouraud" | "phong"
 NormalWeighting normal_weighting(const json::Node& node);   // "unit" | "area" | "angle"
+ShadowMethod shadow_method(const json::Node& node);         // "ray" | "map"
 ReflectionModel reflection_model(const json::Node& node);   // "phong" | "blinn-phong"
 
 }  // namespace valgus::scene_values

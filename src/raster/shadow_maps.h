@@ -1,0 +1,54 @@
+#pragma once
+// The rasterizer's classic shadows (docs/design.md, "Shadow maps"):
+// shading::LightVisibility answered from depth maps rendered by the
+// rasterizer itself from each light that casts shadows, the alternative to
+// src/trace's occlusion rays (`--shadow-method map`). A directional light
+// gets one orthographic map fitted to the view, a spot one perspective map
+// over its cone (a cube if the cone is wider than kWidestSpotDeg), a point
+// light a cube of six. A lookup offsets the point towards the light by a
+// constant plus a slope-scaled bias and filters 4 x 4 depth comparisons
+// (3 x 3 bilinear taps: percentage-closer filtering).
+#include "raster/light_projection.h"
+#include "shading/visibility.h"
+
+#include <valgus/scene.h>
+
+#include <memory>
+#include <vector>
+
+namespace valgus::raster {
+
+// A spot's cone half-angle above which one perspective map would be too
+// stretched at its rim (tan 60 = 1.7 times the cube face's): a cube instead.
+inline constexpr float kWidestSpotDeg = 60;
+// The bias, in texels of the map at the point (docs/design.md).
+inline constexpr float kConstantBias = 1.0f, kSlopeBias = 3.0f, kMaxSlope = 8.0f;
+
+// How many depth maps the lights need (1 per directional light or narrow
+// spot, 6 per point light or wide spot that casts shadows): what the caller
+// checks against its memory limit before asking for size x size floats each.
+int shadow_map_count(const std::vector<Light>& lights, bool all_shadows);
+
+class ShadowMaps final : public shading::LightVisibility {
+ public:
+  // all_shadows: every light casts shadows, else those with Light::shadows;
+  // size: texels along each side of every map; threads: for rendering the
+  // maps (0: all cores).
+  ShadowMaps(bool all_shadows, int size, int threads);
+  ~ShadowMaps() override;
+
+  // Renders the maps for `scene` seen by its camera (the directional fit
+  // depends on the view); call before each frame that uses them.
+  void update(const Scene& scene);
+  // The projections of light i's maps (none if it casts no shadow).
+  const std::vector<LightProjection>& projections(std::size_t light) const;
+
+  bool any() const override;
+  void evaluate(std::span<const shading::PreparedLight> lights, const shading::ShadowBatch& batch) const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace valgus::raster
