@@ -6,8 +6,17 @@
 #include <valgus/scene_io.h>
 
 #include <string>
+#include <vector>
 
 namespace valgus {
+
+// What assimp 5.2 does not read from a glTF file, read while checking it.
+struct GltfExtras {
+  // Per glTF materials[i]: KHR_materials_emissive_strength (1 when absent).
+  std::vector<float> emissive_strength;
+  // Per KHR_lights_punctual light, in the extension's order: range (0 = infinite).
+  std::vector<float> light_range;
+};
 
 // Throws valgus::Error "path: what" (with the JSON key, or line:column for
 // malformed JSON) when the GLB container is broken, a buffer is shorter than
@@ -16,6 +25,7 @@ namespace valgus {
 // Also: a uri leaving the model's folder (file_access.h), a node graph with a
 // cycle, deeper than 256 levels or copying more than 10^6 nodes, and files
 // whose loading would need more than options.memory_limit().
-void check_gltf(const std::string& path, const LoadOptions& options);
+// Also throws for a negative emissiveStrength or a light range that is not > 0.
+GltfExtras check_gltf(const std::string& path, const LoadOptions& options);
 
 }  // namespace valgus

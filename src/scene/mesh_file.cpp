@@ -66,9 +66,10 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
   if (ext == ".ply") {
     file = read_ply(path, read_file(path, options), options.memory_limit());
   } else if (ext == ".gltf" || ext == ".glb") {
-    check_gltf(path, options);
+    const GltfExtras extras = check_gltf(path, options);
     AssimpOptions assimp;
     assimp.gltf = true;
+    assimp.gltf_extras = &extras;
     file = import_with_assimp(path, assimp);
   } else {
     check_assimp_input(path, ext, options);

@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <mutex>
+#include <numbers>
 #include <utility>
 
 namespace valgus {
@@ -54,15 +57,30 @@ Scene load_model_scene(const std::string& path, const LoadOptions& options) {
   Scene scene;
   scene.width = 800;
   scene.height = 600;
-  scene.ambient = glm::vec3(kAmbient);
   scene.camera = frame_bounds(file.mesh.positions);
   scene.materials = file.materials;
   scene.lights = file.lights;
-  if (scene.lights.empty()) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const bool gltf = ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";
+  if (!scene.lights.empty()) {
+    // Lit by its own lights alone, as glTF viewers do: no ambient, no head light.
+    scene.ambient = glm::vec3(0);
+  } else {
+    scene.ambient = glm::vec3(kAmbient);
     // A head light: parallel light travelling from the eye along the view.
     Light head;
     head.type = LightType::directional;
     head.direction = glm::vec3(0, 0, -1);
+    if (gltf) {
+      // pi lux: a white Lambertian surface facing it shows its base colour
+      // (f = base / pi), as a Phong k_d does under L = 1.
+      head.color = glm::vec3(std::numbers::pi_v<float>);
+      static std::once_flag said;
+      std::call_once(said, [&] {
+        std::fprintf(stderr, "valgus: %s has no lights: lit by the default head light (pi lux along the view) and "
+                             "ambient 0.1 (docs/scene-format.md)\n", path.c_str());
+      });
+    }
     scene.lights.push_back(head);
   }
   Object object;
@@ -72,6 +90,14 @@ Scene load_model_scene(const std::string& path, const LoadOptions& options) {
   const bool file_materials = !tm.empty();
   if (!file_materials || std::find(tm.begin(), tm.end(), kNoFileMaterial) != tm.end()) {
     placement.fallback = add_default_material(scene);
+    if (gltf) {
+      // glTF's default material: metallic-roughness, white, metallic and
+      // roughness 1 (the specification's defaults).
+      Material& m = scene.materials[placement.fallback];
+      m.model = ReflectionModel::gltf_pbr;
+      m.metallic = m.roughness = 1;
+      m.diffuse = m.base_color = m.ambient = glm::vec3(1);
+    }
   }
   object.material = file_materials ? tm[0] : placement.fallback;
   scene.meshes.push_back(scene_mesh(std::move(file), NormalWeighting::unit, file_materials ? &placement : nullptr, false));

@@ -57,7 +57,8 @@ void render_ok(const fs::path& dir, const std::string& args, const std::string& 
 // the head light shines along the normal (n.l = 1) on the default material
 // (k_a = 1, k_d = 0.8, k_s = 0) under ambient 0.1: I = 0.1 + 0.8 = 0.9 in
 // every channel. Outside: the black background.
-void expect_framed_square(const Image& image, int width, int height) {
+// `inside` and `tolerance` (in codes): glTF files differ (below).
+void expect_framed_square(const Image& image, int width, int height, double inside_value = 0.9, int tolerance = 0) {
   ASSERT_EQ(image.width, width);
   ASSERT_EQ(image.height, height);
   const double half = height / 2.0 * std::cos(glm::radians(22.5)) / (1.1 * std::sqrt(2.0));
@@ -66,11 +67,11 @@ void expect_framed_square(const Image& image, int width, int height) {
     for (int x = 0; x < width; ++x) {
       const bool inside = std::abs(x + 0.5 - width / 2.0) < half && std::abs(y + 0.5 - height / 2.0) < half;
       covered += inside;
-      for (int c = 0; c < 3; ++c) wrong += code_in(image, x, y, c) != (inside ? code(0.9) : 0);
+      for (int c = 0; c < 3; ++c) wrong += std::abs(code_in(image, x, y, c) - (inside ? code(inside_value) : 0)) > tolerance;
     }
   EXPECT_EQ(wrong, 0) << "channel values differing from the hand-worked image (" << covered << " pixels covered)";
   EXPECT_GT(covered, 0);
-  EXPECT_EQ(code_in(image, width / 2, height / 2, 1), code(0.9)) << "centre pixel";
+  EXPECT_NEAR(code_in(image, width / 2, height / 2, 1), code(inside_value), tolerance) << "centre pixel";
 }
 
 // ---- each model format rendered directly ---------------------------------
@@ -79,10 +80,25 @@ class AppRenderModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(AppRenderModel, SquareFramedAndLit) {
   const fs::path dir = testing::temp_dir("render-model-" + GetParam());
-  render_ok(dir, shell_quote(fixture("square." + GetParam())) + " -o out.png");
+  const bool gltf = GetParam() == "gltf" || GetParam() == "glb";
+  const auto r = run_render(dir, shell_quote(fixture("square." + GetParam())) + " -o out.png");
+  ASSERT_EQ(r.status, 0) << r.err;
   // The model scene's default size is 800 x 600: the square covers pixels
   // 222..577 by 122..477 (356 x 356).
-  expect_framed_square(read_png((dir / "out.png").string()), 800, 600);
+  if (!gltf) {
+    EXPECT_EQ(r.err, "");
+    expect_framed_square(read_png((dir / "out.png").string()), 800, 600);
+    return;
+  }
+  // glTF without lights says so once, and without a material it gets
+  // glTF's default (gltf-pbr: white, metallic 1, roughness 1) under the
+  // head light of pi lux. With alpha = 1, D = 1/pi and V = 0.5 / (n.l + n.v)
+  // (docs/shading.md), F = 1 for a white metal, n.l = 1: I = pi (1/pi)
+  // 0.5 / (1 + n.v) + 0.1 ambient, from 0.35 at the centre (n.v = 1) to
+  // 0.354 at the corners: codes 160 and 161.
+  EXPECT_NE(r.err.find("has no lights: lit by the default head light"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "said more than once: " << r.err;
+  expect_framed_square(read_png((dir / "out.png").string()), 800, 600, 0.352, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderModel, ::testing::Values("obj", "ply", "stl", "gltf", "glb"));
@@ -91,6 +107,26 @@ TEST(AppRenderCommand, DefaultOutputIsTheInputsStemInTheWorkingFolder) {
   const fs::path dir = testing::temp_dir("render-default-name");
   render_ok(dir, shell_quote(fixture("square.obj")) + " --width 80 --height 60");
   expect_framed_square(read_png((dir / "square.png").string()), 80, 60);
+}
+
+// ---- --exposure / --tonemap -----------------------------------------------
+
+TEST(AppRenderCommand, ExposureScalesBeforeEncoding) {
+  const fs::path dir = testing::temp_dir("render-exposure");
+  // The square's 0.9 at -1 EV is 0.45; at -2 EV with Khronos PBR Neutral,
+  // 0.225 - 0.04 (the operator's offset, all channels above 0.08) = 0.185.
+  render_ok(dir, shell_quote(fixture("square.obj")) + " --width 80 --height 60 --exposure -1 -o half.png");
+  expect_framed_square(read_png((dir / "half.png").string()), 80, 60, 0.45);
+  render_ok(dir, shell_quote(fixture("square.obj")) +
+                     " --width 80 --height 60 --exposure -2 --tonemap khronos-neutral -o neutral.png");
+  expect_framed_square(read_png((dir / "neutral.png").string()), 80, 60, 0.185);
+}
+
+TEST(AppRenderCommand, UnknownTonemapIsAUsageError) {
+  const fs::path dir = testing::temp_dir("render-tonemap-bad");
+  const auto r = run_render(dir, shell_quote(fixture("square.obj")) + " --tonemap reinhard -o out.png");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
 // ---- --width / --height ---------------------------------------------------
