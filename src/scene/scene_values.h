@@ -20,6 +20,7 @@ float in_range(const json::Node& node, float lo, float hi, bool open);
 
 ShadingMode shading_mode(const json::Node& node);           // "flat" | "gouraud" | "phong"
 NormalWeighting normal_weighting(const json::Node& node);   // "unit" | "area" | "angle"
+ShadowMethod shadow_method(const json::Node& node);         // "ray" | "map"
 // "phong" | "blinn-phong" | "cook-torrance-1982" | "cook-torrance" | "gltf-pbr"
 ReflectionModel reflection_model(const json::Node& node);
 MicrofacetDistribution microfacet_distribution(const json::Node& node);  // "beckmann" | "ggx"
