@@ -16,7 +16,6 @@ build: deps
 demo: build
 	@mkdir -p out
 	$(BUILD)/valgus render examples/demo.json -o out/demo.png
-	@echo "wrote out/demo.png"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
