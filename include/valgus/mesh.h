@@ -56,6 +56,15 @@ struct Mesh {
 // nothing; a vertex touched only by degenerate faces gets (0, 0, 1).
 void compute_vertex_normals(Mesh& mesh, NormalWeighting weighting);
 
+// Fills mesh.normals with a crease angle (src/geometry/crease_normals.cpp):
+// at each corner, the weighted sum of the normals of the faces around its
+// position that are within `crease_deg` of the corner's own face. Vertices
+// whose corners get different normals are split (every per-vertex array is
+// extended alike, triangles remapped), so edges sharper than the crease
+// angle stay hard. 180 gives compute_vertex_normals' smooth normals, 0 flat
+// faces. Degenerate faces add nothing; their corners take the smooth normal.
+void compute_crease_normals(Mesh& mesh, NormalWeighting weighting, double crease_deg);
+
 // Fills mesh.tangents from the normals and the UV set `texcoord` (0 or 1) by
 // MikkTSpace's rules (src/geometry/vertex_tangents.cpp): per-face tangents
 // from the UV derivatives, projected on each vertex's tangent plane,
@@ -73,5 +82,6 @@ void compute_vertex_tangents(Mesh& mesh, std::uint32_t texcoord = 0);
 // each of them, so that it is always drawn; degenerate triangles (two equal
 // corners) have no edges.
 void compute_edge_adjacency(Mesh& mesh);
+std::vector<MeshEdge> edge_adjacency(const Mesh& mesh);  // the same, returned
 
 }  // namespace valgus

@@ -4,6 +4,7 @@
 // linear RGB, angles in degrees in files and radians nowhere in this struct
 // except where named *_rad.
 #include <valgus/mesh.h>
+#include <valgus/npr.h>
 #include <valgus/texture.h>
 
 #include <glm/glm.hpp>
@@ -36,6 +37,10 @@ struct Camera {
   float fov_y_deg = 45;  // vertical field of view
   float near = 0.1f;
   float far = 100;
+  // Orthographic projection (maps' top views): the image spans
+  // ortho_height world units vertically, fov_y unused. Rasterizer only.
+  bool orthographic = false;
+  float ortho_height = 2;
 };
 
 enum class LightType { directional, point, spot };
@@ -107,6 +112,9 @@ struct Material {
   // map_Ks, map_Ke, norm/map_Bump. Read only by Phong-mode pixels
   // (docs/shading.md, "Textures in the pipeline").
   MaterialTextures textures;
+  // Non-photorealistic model and art (valgus/npr.h); model none: the
+  // reflection model above.
+  NprStyle npr;
 };
 
 struct Object {
@@ -114,6 +122,7 @@ struct Object {
   std::uint32_t material = 0;  // index into Scene::materials (unless the mesh has per-triangle materials)
   ShadingMode shading = ShadingMode::gouraud;
   glm::mat4 model{1.0f};       // M = T * Rz * Ry * Rx * S
+  OutlineStyle outline;        // feature-edge lines drawn after visibility
 };
 
 // A camera that moves with the frame number (`render --frames A:B`;
@@ -136,6 +145,13 @@ struct CameraAnimation {
   std::vector<CameraKey> keys;
 };
 
+// How the rasterizer answers shadows (docs/design.md, "Shadow maps"):
+// Embree occlusion rays, exact per shaded point, or depth maps rendered from
+// each light. The ray tracer always traces rays.
+enum class ShadowMethod { ray, map };
+inline constexpr int kDefaultShadowMapSize = 2048;  // texels along a map's side
+inline constexpr int kMinShadowMapSize = 16, kMaxShadowMapSize = 8192;
+
 struct Scene {
   int width = 640;
   int height = 480;
@@ -144,6 +160,8 @@ struct Scene {
   CameraAnimation camera_animation;
   glm::vec3 ambient{0, 0, 0};  // A
   std::vector<Light> lights;
+  ShadowMethod shadow_method = ShadowMethod::ray;
+  int shadow_map_size = kDefaultShadowMapSize;
   std::vector<Material> materials;
   std::vector<Mesh> meshes;
   std::vector<Texture> textures;  // TextureRef::index points here

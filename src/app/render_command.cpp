@@ -9,6 +9,7 @@
 #include "app/progress_bar.h"
 #include "app/render_timeout.h"
 #include "io/input_file.h"
+#include "raster/shadow_maps.h"
 #include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
@@ -21,8 +22,13 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iostream>
+#include <sstream>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -48,6 +54,8 @@ struct RenderArgs {
   std::string frames;  // "A:B", empty for a still
   std::string renderer = "raster";
   bool shadows = false;
+  std::string shadow_method;  // the rasterizer's: "ray" or "map"; empty: the scene's
+  int shadow_map_size = 0;     // 0: the scene's
   int shadow_samples = 16;
   int spp = 1;
   int max_depth = 8;
@@ -56,7 +64,99 @@ struct RenderArgs {
   std::string tonemap = "none";
   // Exposure or a tone map: the frame goes through linear floats first.
   bool hdr() const { return exposure != 0 || tonemap != "none"; }
+  // First use (docs/scene-format.md, "Model files"): normals, view, output.
+  double crease_deg = LoadOptions::kDefaultCreaseDeg;
+  int camera = -1;
+  std::string orbit, eye, target, up;
+  float fov = 0;
+  std::string format;  // for -o -
 };
+
+// "X,Y,Z" (or "AZ,EL" for n = 2) as numbers; misuse of `option` otherwise.
+std::vector<float> parse_numbers(const std::string& text, std::size_t n, const std::string& option) {
+  std::vector<float> v;
+  std::string field;
+  std::stringstream in(text);
+  while (std::getline(in, field, ',')) {
+    try {
+      std::size_t used = 0;
+      const float x = std::stof(field, &used);
+      if (used != field.size() || !std::isfinite(x)) throw std::invalid_argument(field);
+      v.push_back(x);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError(option, "'" + text + "' is not " + std::to_string(n) + " comma-separated numbers");
+    }
+  }
+  if (v.size() != n) throw CLI::ValidationError(option, "'" + text + "' is not " + std::to_string(n) + " comma-separated numbers");
+  return v;
+}
+
+glm::vec3 vec3_of(const std::string& text, const std::string& option) {
+  const std::vector<float> v = parse_numbers(text, 3, option);
+  return {v[0], v[1], v[2]};
+}
+
+ModelView model_view(const RenderArgs& args) {
+  ModelView view;
+  if (args.width) view.width = args.width;
+  if (args.height) view.height = args.height;
+  if (args.camera >= 0) view.camera = args.camera;
+  if (!args.orbit.empty()) {
+    const std::vector<float> o = parse_numbers(args.orbit, 2, "--orbit");
+    view.orbit = glm::vec2(o[0], o[1]);
+  }
+  if (!args.eye.empty()) view.eye = vec3_of(args.eye, "--eye");
+  if (!args.target.empty()) view.target = vec3_of(args.target, "--target");
+  if (!args.up.empty()) view.up = vec3_of(args.up, "--up");
+  if (args.fov > 0) view.fov_y_deg = args.fov;
+  return view;
+}
+
+// The input: "-" (a JSON scene on stdin), a scene file, or a model file.
+Scene load_input(const RenderArgs& args, const LoadOptions& options) {
+  const ModelView view = model_view(args);
+  if (args.input != "-" && is_model_file(args.input)) return load_model_scene(args.input, options, view);
+  std::string ext = std::filesystem::path(args.input).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (args.input != "-" && ext != ".json")
+    throw Error(args.input + ": unsupported input type " + (ext.empty() ? "(no extension)" : ext) +
+                " (valgus reads .json .gltf .glb .obj .ply .stl, or - for a JSON scene on stdin)");
+  Scene scene;
+  if (args.input == "-") {
+    std::string text;
+    char buffer[65536];
+    while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+      text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+      if (text.size() > options.memory_limit())
+        throw Error("<stdin>: the scene is larger than the memory limit of " + format_bytes(options.memory_limit()) +
+                    " (--max-memory)");
+    }
+    // Mesh paths in a scene from stdin are relative to the working folder.
+    scene = parse_scene(text, (std::filesystem::current_path() / "<stdin>").string(), options);
+  } else {
+    scene = load_scene(args.input, options);
+  }
+  if (args.width) scene.width = args.width;
+  if (args.height) scene.height = args.height;
+  apply_camera_overrides(scene.camera, view);
+  return scene;
+}
+
+std::uint64_t triangle_count(const Scene& scene) {
+  std::uint64_t n = 0;
+  for (const Object& o : scene.objects) n += scene.meshes[o.mesh].triangles.size();
+  return n;
+}
+
+// 69451 -> "69 451" (a space between groups of three, as the SI writes it).
+std::string grouped(std::uint64_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ' ';
+    out += digits[i];
+  }
+  return out;
+}
 
 // --exposure and --tonemap, on the linear image just before it is written.
 void display(const RenderArgs& args, Image& image) {
@@ -84,17 +184,43 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-// Renders args.repeat frames into `image` and writes the last one; returns
-// each frame's time in ms.
-// The rasterizer's shadows come from Embree occlusion rays: built here, once
-// per scene, handed to the Renderer through RenderOptions (raster/ never
-// includes trace/).
-std::unique_ptr<trace::EmbreeVisibility> raster_shadows(const RenderArgs& args, const Scene& scene) {
+// The rasterizer's shadows: Embree occlusion rays or the rasterizer's own
+// shadow maps (--shadow-method), built here once per scene and handed to the
+// Renderer through RenderOptions (raster/ never includes trace/). Shadow
+// maps follow the camera (a directional light's map is fitted to the view):
+// update() again after it moves.
+struct RasterShadows {
+  std::unique_ptr<trace::EmbreeVisibility> rays;
+  std::unique_ptr<raster::ShadowMaps> maps;
+  const shading::LightVisibility* get() const {
+    return rays ? static_cast<const shading::LightVisibility*>(rays.get()) : maps.get();
+  }
+  void update(const Scene& scene) {
+    if (rays) rays->update(scene);
+    if (maps) maps->update(scene);
+  }
+};
+
+RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const LoadOptions& options) {
   bool any = args.shadows;
   for (const Light& l : scene.lights) any |= l.shadows;
-  if (!any) return nullptr;
-  auto shadows = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
-  shadows->update(scene);
+  RasterShadows shadows;
+  if (!any) return shadows;
+  const bool map = args.shadow_method.empty() ? scene.shadow_method == ShadowMethod::map : args.shadow_method == "map";
+  const int size = args.shadow_map_size ? args.shadow_map_size : scene.shadow_map_size;
+  if (map) {
+    // Float depths: 4 bytes a texel, each map held for the whole frame.
+    const double bytes = 4.0 * size * size * raster::shadow_map_count(scene.lights, args.shadows);
+    if (bytes > static_cast<double>(options.memory_limit()))
+      throw Error("--shadow-map-size: " + std::to_string(raster::shadow_map_count(scene.lights, args.shadows)) +
+                  " shadow maps of " + std::to_string(size) + " x " + std::to_string(size) + " need about " +
+                  format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
+                  format_bytes(options.memory_limit()) + " (--max-memory)");
+    shadows.maps = std::make_unique<raster::ShadowMaps>(args.shadows, size, args.threads);
+  } else {
+    shadows.rays = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
+  }
+  shadows.update(scene);
   return shadows;
 }
 
@@ -112,9 +238,10 @@ std::vector<double> timed_frames(int repeat, Frame&& frame) {
 }
 
 template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const Scene& scene, const std::string& output, Target& image,
+std::vector<double> render_frames(const RenderArgs& args, const LoadOptions& options, const Scene& scene,
+                                  const std::string& output, Target& image,
                                   RenderStats& stats, RenderTimeout& timeout) {
-  const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
+  const RasterShadows shadows = raster_shadows(args, scene, options);
   Renderer renderer({args.threads, shadows.get()});
   const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
   timeout.start_writing();
@@ -147,41 +274,78 @@ void run(const RenderArgs& args) {
   LoadOptions options;
   options.allow_outside_paths = args.allow_outside_paths;
   options.max_memory = args.max_memory;
-  if (!args.frames.empty()) {
-    const FrameRange range = parse_frame_range(args.frames);
-    const std::string pattern = args.output.empty() ? stem + "_%04d.png" : args.output;
-    check_frame_pattern(pattern);
-    Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
-    if (args.width) scene.width = args.width;
-    if (args.height) scene.height = args.height;
-    check_image_memory(pattern, scene, image_format(pattern) == ImageFormat::exr, options);
-    // The camera moves, the geometry does not: one Embree scene serves every frame's shadows.
-    const std::unique_ptr<trace::EmbreeVisibility> shadows = raster_shadows(args, scene);
-    render_frame_range(scene, range, pattern, {args.threads, shadows.get()}, args.exr_half);
-    return;
-  }
-  const std::string output = args.output.empty() ? stem + ".png" : args.output;
+  options.crease_deg = args.crease_deg;
+  // With --frames the output is a pattern of numbered files.
+  const bool frames = !args.frames.empty();
+  const bool to_stdout = !frames && args.output == "-";
+  if (to_stdout && args.format.empty())
+    throw CLI::ValidationError("-o -", "writing to stdout needs --format png, ppm or exr");
+  // -o -: the image is written to a private temporary file, then copied to stdout.
+  const std::filesystem::path temporary =
+      to_stdout ? std::filesystem::temp_directory_path() /
+                      ("valgus-stdout-" + std::to_string(::getpid()) + "." + args.format)
+                : std::filesystem::path();
+  const std::string output =
+      to_stdout ? temporary.string()
+      : args.output.empty() ? (args.input == "-" ? "stdin" : stem) + (frames ? "_%04d.png" : ".png")
+                            : args.output;
+  const FrameRange range = frames ? parse_frame_range(args.frames) : FrameRange{};
+  if (frames) check_frame_pattern(output);
   // A bad extension is reported before any work; PNG and PPM hold 8-bit
   // sRGB, so the renderer writes those codes directly.
   const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
   RenderTimeout timeout(args.timeout_s);
-  Scene scene = is_model_file(args.input) ? load_model_scene(args.input, options) : load_scene(args.input, options);
-  if (args.width) scene.width = args.width;
-  if (args.height) scene.height = args.height;
+  Scene scene = load_input(args, options);
   const bool ray = args.renderer == "ray";
   check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
   RenderStats stats;
   TraceStats rays;
   std::vector<double> ms;
-  if (ray) {
+  if (ray && scene.camera.orthographic)
+    throw Error(args.input + ": camera.projection: \"orthographic\" is for the rasterizer only (not --renderer ray)");
+  if (frames) {
+    // Each frame as a still: the same renderer, shadows, tone mapping and writer.
+    for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
+      if (ray) {
+        trace_frames(args, frame, path, rays, timeout);
+      } else if (linear) {
+        Image image;
+        render_frames(args, options, frame, path, image, stats, timeout);
+      } else {
+        SrgbImage image;
+        render_frames(args, options, frame, path, image, stats, timeout);
+      }
+    });
+  } else if (ray) {
     ms = trace_frames(args, scene, output, rays, timeout);
   } else if (linear) {
     Image image;
-    ms = render_frames(args, scene, output, image, stats, timeout);
+    ms = render_frames(args, options, scene, output, image, stats, timeout);
   } else {
     SrgbImage image;
-    ms = render_frames(args, scene, output, image, stats, timeout);
+    ms = render_frames(args, options, scene, output, image, stats, timeout);
+  }
+
+  if (to_stdout) {
+    const std::string bytes = read_regular_file(output, options.memory_limit());
+    std::filesystem::remove(temporary);
+    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+    std::fflush(stdout);
+  }
+  // Nothing reached the rasterizer: say why rather than leave a blank image.
+  if (!ray && stats.triangles_in > 0 && stats.triangles_raster == 0)
+    std::fprintf(stderr,
+                 "valgus: warning: nothing visible: all %s triangles were culled (back-facing, degenerate or "
+                 "outside the view); check the camera (--eye, --target, --orbit)\n",
+                 grouped(stats.triangles_in).c_str());
+  if (!args.quiet && !args.stats_json && !frames) {
+    char line[256];
+    const std::uint64_t triangles = triangle_count(scene);
+    std::snprintf(line, sizeof line, "wrote %s (%d×%d, %s triangle%s, %.1f ms)\n",
+                  to_stdout ? "stdout" : output.c_str(), scene.width, scene.height,
+                  grouped(triangles).c_str(), triangles == 1 ? "" : "s", *std::min_element(ms.begin(), ms.end()));
+    std::fputs(line, stderr);
   }
 
   if (args.stats_json) {
@@ -214,12 +378,29 @@ void run(const RenderArgs& args) {
 void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "render a scene file (.json) or a mesh file (.gltf .glb .obj .ply .stl)");
-  cmd->add_option("input", args->input, "scene or mesh file")->required();
-  cmd->add_option("-o,--output", args->output, "image file: .png (8-bit sRGB), .ppm, .exr (linear float)");
-  cmd->add_option("--width", args->width, "image width, overrides the scene")->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", args->height, "image height, overrides the scene")->check(CLI::Range(1, 16384));
+  cmd->add_option("input", args->input, "scene (.json, or - for stdin) or mesh file")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "image file: .png (8-bit sRGB), .ppm, .exr (linear float); - for stdout with --format "
+                  "(default: <input stem>.png)");
+  cmd->add_option("--format", args->format, "image format for -o -: png, ppm or exr (no default: required with -o -)")
+      ->check(CLI::IsMember({"png", "ppm", "exr"}));
+  cmd->add_option("--crease", args->crease_deg,
+                  "computed normals stay hard at edges sharper than this many degrees (0 flat, 180 smooth)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  cmd->add_option("--camera", args->camera, "model file: use its N-th glTF camera (0-based; default: its first, if any)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--orbit", args->orbit,
+                  "model file: the default view from azimuth,elevation in degrees (default 35,25: a three-quarter "
+                  "view from above)");
+  cmd->add_option("--eye", args->eye, "camera position X,Y,Z (default: the scene's or file's, or the default view)");
+  cmd->add_option("--target", args->target, "point the camera looks at X,Y,Z (default: as --eye)");
+  cmd->add_option("--up", args->up, "camera up vector X,Y,Z (default: as --eye; 0,1,0 for the default view)");
+  cmd->add_option("--fov", args->fov, "vertical field of view in degrees (default: the scene's or file's; 45 for the default view)")->check(CLI::Range(0.01, 179.0));
+  cmd->add_option("--width", args->width, "image width, overrides the scene (default: the scene's; 800 for a model file)")->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", args->height, "image height, overrides the scene (default: the scene's; 600 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--repeat", args->repeat, "render N frames after loading once")->check(CLI::Range(1, 100000));
+  cmd->add_option("--repeat", args->repeat, "render N frames after loading once (default 1)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
   cmd->add_option("--timeout", args->timeout_s,
@@ -236,20 +417,25 @@ void add_render_command(CLI::App& app) {
                   "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
       ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
-      ->check(CLI::IsMember({"raster", "ray"}))
-      ->excludes("--frames");  // sequences are rasterized (with --shadows if asked)
+      ->check(CLI::IsMember({"raster", "ray"}));
   cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")
-      ->check(CLI::Range(-64.0, 64.0))->excludes("--frames");
+      ->check(CLI::Range(-64.0, 64.0));
   cmd->add_option("--tonemap", args->tonemap, "none (default: exact), aces, agx or khronos-neutral (docs/shading.md)")
-      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}))->excludes("--frames");
+      ->check(CLI::IsMember({"none", "aces", "agx", "khronos-neutral"}));
   cmd->add_flag("--shadows", args->shadows, "every light casts shadows (else only lights with \"shadows\": true)");
+  cmd->add_option("--shadow-method", args->shadow_method,
+                  "rasterizer's shadows: ray (Embree occlusion rays, exact) or map (shadow maps); "
+                  "default: the scene's \"shadow_method\", else ray")
+      ->check(CLI::IsMember({"ray", "map"}));
+  cmd->add_option("--shadow-map-size", args->shadow_map_size, "texels along each side of a shadow map (default: the scene's \"shadow_map_size\", else 2048)")
+      ->check(CLI::Range(kMinShadowMapSize, kMaxShadowMapSize));
   cmd->add_option("--shadow-samples", args->shadow_samples, "shadow rays per light with a radius or angle (default 16)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));
   cmd->add_option("--spp", args->spp, "ray tracer: stratified samples per pixel (default 1: the centre)")
       ->check(CLI::Range(1, kMaxSamplesPerPixel));
   cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
       ->check(CLI::Range(0, kMaxTraceDepth));
-  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar");
+  cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no \"wrote ...\" line");
   cmd->callback([args] { run(*args); });
 }
 

@@ -21,6 +21,7 @@ struct MaterialFrame {
   shading::SurfaceTerms terms;
   ReflectionModel model;
   bool double_sided;
+  const NprStyle* npr;  // nullptr: no non-photorealistic model or art
   // With any texture map, Phong-mode pixels of this material are shaded one
   // by one by textured_pixel.h (decided per batch, never per pixel).
   const Material* material = nullptr;
@@ -49,6 +50,7 @@ struct Frame {
   const std::vector<Texture>* textures = nullptr;
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;
+  bool stylised = false;  // some material has art or contours: stylise_tile runs
 
   // Vertex stage output, indexed by ObjectFrame::vertex_base + mesh index.
   // Each array exists only if some object's shading mode reads it (empty

@@ -27,6 +27,9 @@ struct MeshFile {
   std::vector<MaterialTextures> material_textures;
   std::vector<Texture> textures;
   std::vector<Light> lights;  // glTF KHR_lights_punctual, in world space
+  // glTF cameras in world space (perspective ones; near/far as the file
+  // gives them), in file order.
+  std::vector<Camera> cameras;
 };
 
 // Throws valgus::Error "path: what" for a missing, unreadable or malformed

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace valgus::testing {
 
@@ -58,11 +59,14 @@ struct RenderRun {
   std::string out, err;
 };
 
+// `quiet` adds --quiet, so that a success leaves stderr empty (without it
+// render prints one "wrote ..." line).
 inline RenderRun run_render(const std::filesystem::path& cwd, const std::string& args,
-                            const std::string& setup = "true") {
+                            const std::string& setup = "true", bool quiet = true) {
   const std::string err_file = cwd.string() + ".stderr";
   const CommandResult r = run_shell("cd " + shell_quote(cwd.string()) + " && " + setup + " && timeout 20 " +
-                                    std::string(VALGUS_BINARY) + " render " + args + " 2>" + shell_quote(err_file));
+                                    std::string(VALGUS_BINARY) + " render " + (quiet ? "--quiet " : "") + args +
+                                    " 2>" + shell_quote(err_file));
   RenderRun run{r.status, r.output, read_bytes(err_file)};
   std::filesystem::remove(err_file);
   return run;
@@ -70,9 +74,10 @@ inline RenderRun run_render(const std::filesystem::path& cwd, const std::string&
 
 inline std::string source_path(const std::string& relative) { return std::string(VALGUS_SOURCE_DIR) + "/" + relative; }
 
-// A fresh empty folder for one test's files.
+// A fresh empty folder for one test's files, per process: test runs of
+// several checkouts at once must not share it.
 inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("valgus-test-" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("valgus-test-" + name + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

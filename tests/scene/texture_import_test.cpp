@@ -183,7 +183,7 @@ TEST(SceneTextures, TangentsGeneratedForTheNormalMapsUvSet) {
   test::TempDir dir;
   std::string bin;
   MeshFile f = read_mesh_file(write_quad(dir, quad_gltf(bin), bin));
-  const Mesh m = scene_mesh(std::move(f), NormalWeighting::unit, nullptr, false);
+  const Mesh m = scene_mesh(std::move(f), NormalRecipe{}, nullptr, false);
   ASSERT_EQ(m.tangents.size(), m.positions.size());
   ASSERT_EQ(m.uv0.size(), m.positions.size());
   // The normal map reads TEXCOORD_1, mirrored (u = 1 - x): tangent -x, w = -1.
