@@ -162,6 +162,12 @@ if(VALGUS_TESTS)
   add_test(NAME InstalledPackage.CMakeAndPkgConfig
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check-install.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR})
+  if(VALGUS_SANITIZERS)
+    # An instrumented library links only into a program built the same way.
+    string(JOIN " " VALGUS_SANITIZER_FLAGS ${VALGUS_SANITIZERS})
+    set_tests_properties(InstalledPackage.CMakeAndPkgConfig PROPERTIES ENVIRONMENT
+      "CXX=${CMAKE_CXX_COMPILER};CXXFLAGS=${VALGUS_SANITIZER_FLAGS};LDFLAGS=${VALGUS_SANITIZER_FLAGS}")
+  endif()
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
   # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
   # where Xvfb, xdotool or ImageMagick is missing.
@@ -170,10 +176,35 @@ if(VALGUS_TESTS)
   # The Python module's tests (tests/python, pytest) against the module just built.
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};VALGUS_BINARY=$<TARGET_FILE:valgus_cli>")
+  # Sanitizer builds: the interpreter is not instrumented, so the runtime the
+  # module expects is preloaded into it (the shared one; the commands the test
+  # starts carry their own static one and get no LD_PRELOAD). Python frees
+  # little at exit by design: LeakSanitizer is off for this process only, the
+  # C++ tests check our code for leaks (docs/robustness.md).
+  set(VALGUS_PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+      "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>")
+  if(VALGUS_SANITIZERS)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      set(VALGUS_ASAN_RUNTIME_NAME libclang_rt.asan-x86_64.so)
+    else()
+      set(VALGUS_ASAN_RUNTIME_NAME libasan.so)
+    endif()
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${VALGUS_ASAN_RUNTIME_NAME}
+                    OUTPUT_VARIABLE VALGUS_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND VALGUS_PYTHON_TEST_ENV "LD_PRELOAD=${VALGUS_ASAN_RUNTIME}"
+         "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=0")
+  endif()
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${VALGUS_PYTHON_TEST_ENV}")
+  # Sanitizer builds: SDL2's X11 and D-Bus back ends leak at exit, partly from
+  # modules already unloaded (no library name to suppress by): LeakSanitizer
+  # is off for the viewer test only; ASan and UBSan stay on, and the
+  # viewer's own code (view_controls) is leak-checked in valgus_tests.
+  set(VALGUS_VIEW_TEST_ENV "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>" "VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+  if(VALGUS_SANITIZERS)
+    list(APPEND VALGUS_VIEW_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=0")
+  endif()
   set_tests_properties(view_xvfb PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "viewer tests skipped"
-    ENVIRONMENT "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+    ENVIRONMENT "${VALGUS_VIEW_TEST_ENV}")
 endif()
 
 if(VALGUS_FUZZ)

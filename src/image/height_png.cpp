@@ -1,69 +1,43 @@
+// The height map is read by the texture decoder (one libpng reader for the
+// whole program); only the header's colour type and size are its own.
 #include "image/height_png.h"
-#include "image/libpng_support.h"
+
+#include "io/input_file.h"
+#include "texture/image_header.h"
 
 #include <valgus/error.h>
+#include <valgus/texture.h>
 
-#include <png.h>
-
-#include <csetjmp>
-#include <cstdio>
 #include <cstring>
 
 namespace valgus {
-using png_support::File;
-using png_support::on_error;
-using png_support::on_warning;
 
-HeightMap read_height_png(const std::string& path) {
-  File file{std::fopen(path.c_str(), "rb")};
-  if (!file.f) throw Error(path + ": cannot open");
-  std::string message;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_error, on_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    throw Error(path + ": out of memory");
-  }
+HeightMap read_height_png(const std::string& path, std::uint64_t max_bytes) {
+  const std::string bytes = read_regular_file(path, max_bytes);
+  if (bytes.rfind("\x89PNG\r\n\x1a\n", 0) != 0) throw Error(path + ": not a PNG image");
+  // Grey (the decoder delivers 1 channel) or grey+alpha (2; the alpha is
+  // ignored); palette and colour images arrive with 3 or 4.
+  const DecodedImage image = decode_image(
+      reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path, [&](const ImageHeader& header) {
+        if (header.channels > 2) throw Error(path + ": a height map must be a grayscale PNG");
+        if (header.width < 2 || header.height < 2 || header.width > kMaxHeightMapSide ||
+            header.height > kMaxHeightMapSide) {
+          throw Error(path + ": a height map must be 2 to " + std::to_string(kMaxHeightMapSide) +
+                      " pixels on each side, got " + std::to_string(header.width) + " x " +
+                      std::to_string(header.height));
+        }
+      });
   HeightMap map;
-  std::vector<png_byte> data;
-  std::vector<png_bytep> rows;
-  std::string problem;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw Error(path + ": not a readable PNG: " + message);
-  }
-  png_init_io(png, file.f);
-  png_read_info(png, info);
-  const int type = png_get_color_type(png, info), depth = png_get_bit_depth(png, info);
-  const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
-  if (type != PNG_COLOR_TYPE_GRAY && type != PNG_COLOR_TYPE_GRAY_ALPHA)
-    problem = "a height map must be a grayscale PNG";
-  else if (w < 2 || h < 2 || w > kMaxHeightMapSide || h > kMaxHeightMapSide)
-    problem = "a height map must be 2 to " + std::to_string(kMaxHeightMapSide) + " pixels on each side, got " +
-              std::to_string(w) + " x " + std::to_string(h);
-  if (!problem.empty()) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw Error(path + ": " + problem);
-  }
-  png_set_strip_alpha(png);
-  png_set_expand_gray_1_2_4_to_8(png);
-  if (depth == 16) png_set_swap(png);  // PNG stores 16-bit samples big-endian
-  png_read_update_info(png, info);
-  const int bytes = depth == 16 ? 2 : 1;
-  data.resize(std::size_t(w) * h * bytes);
-  rows.resize(h);
-  for (png_uint_32 y = 0; y < h; ++y) rows[y] = data.data() + std::size_t(y) * w * bytes;
-  png_read_image(png, rows.data());
-  png_destroy_read_struct(&png, &info, nullptr);
-  map.width = int(w), map.height = int(h);
-  map.samples.resize(std::size_t(w) * h);
+  map.width = image.width, map.height = image.height;
+  map.samples.resize(std::size_t(image.width) * image.height);
   for (std::size_t i = 0; i < map.samples.size(); ++i) {
-    if (bytes == 2) {
+    const std::size_t sample = i * image.channels;  // the grey of each pixel
+    if (image.bit_depth == 16) {
       std::uint16_t code;
-      std::memcpy(&code, data.data() + 2 * i, 2);
+      std::memcpy(&code, image.samples.data() + 2 * sample, 2);
       map.samples[i] = float(code) / 65535.0f;
     } else {
-      map.samples[i] = float(data[i]) / 255.0f;
+      map.samples[i] = float(image.samples[sample]) / 255.0f;
     }
   }
   return map;

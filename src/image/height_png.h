@@ -3,6 +3,7 @@
 // heights in [0, 1] (code / 65535, or code / 255), row 0 at the top. The
 // codes are taken as they are, not sRGB-decoded: a height map stores
 // numbers, not light.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,9 @@ struct HeightMap {
 
 inline constexpr int kMaxHeightMapSide = 4096;
 
-// Throws valgus::Error "path: ..." for unreadable files, colour PNGs, and
-// sides under 2 or over kMaxHeightMapSide (checked before any allocation).
-HeightMap read_height_png(const std::string& path);
+// Throws valgus::Error "path: ..." for unreadable files or files over
+// max_bytes, colour PNGs, and sides under 2 or over kMaxHeightMapSide
+// (checked from the header, before the samples are allocated).
+HeightMap read_height_png(const std::string& path, std::uint64_t max_bytes);
 
 }  // namespace valgus

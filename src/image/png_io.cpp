@@ -1,7 +1,9 @@
 // 8-bit sRGB PNG through libpng, with its setjmp error path turned into
-// valgus::Error.
+// valgus::Error; reading goes through the texture decoder.
 #include "image/formats.h"
 #include "image/libpng_support.h"
+#include "io/input_file.h"
+#include "texture/image_header.h"
 
 #include <valgus/error.h>
 
@@ -9,6 +11,7 @@
 
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -48,41 +51,29 @@ void write_png(const std::string& path, const SrgbImage& image) {
   if (std::fflush(file.f) != 0) throw Error(path + ": write failed");
 }
 
-Image read_png(const std::string& path) {
-  File file{std::fopen(path.c_str(), "rb")};
-  if (!file.f) throw Error(path + ": cannot open");
-  std::string message;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error, on_png_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    png_destroy_read_struct(&png, nullptr, nullptr);
-    throw Error(path + ": out of memory");
+Image read_png(const std::string& path) { return read_png(path, {}); }
+
+Image read_png(const std::string& path, const ImageHeaderCheck& check) {
+  const std::string bytes = read_regular_file(path, kMaxReadPngBytes);
+  if (bytes.rfind("\x89PNG\r\n\x1a\n", 0) != 0) throw Error(path + ": not a PNG image");
+  // The texture decoder reads every PNG flavour (one libpng reader for the
+  // whole program); grey spreads over RGB, alpha is dropped.
+  const DecodedImage png = decode_image(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path, check);
+  const bool grey = png.channels <= 2;
+  const float max_code = png.bit_depth == 16 ? 65535.0f : 255.0f;
+  Image image(png.width, png.height);
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const size_t sample = i * png.channels + (grey ? 0 : c);
+      unsigned code = png.samples[sample];
+      if (png.bit_depth == 16) {
+        std::uint16_t c16;
+        std::memcpy(&c16, png.samples.data() + 2 * sample, 2);
+        code = c16;
+      }
+      image.pixels[i][c] = srgb_decode(static_cast<float>(code) / max_code);
+    }
   }
-  Image image;
-  std::vector<std::uint8_t> data;
-  std::vector<png_bytep> rows;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    throw Error(path + ": not a readable PNG: " + message);
-  }
-  png_init_io(png, file.f);
-  png_read_info(png, info);
-  // Normalise every PNG flavour to 8-bit RGB.
-  png_set_strip_16(png);
-  png_set_strip_alpha(png);
-  png_set_palette_to_rgb(png);
-  png_set_gray_to_rgb(png);
-  png_set_expand_gray_1_2_4_to_8(png);
-  png_read_update_info(png, info);
-  const int w = png_get_image_width(png, info), h = png_get_image_height(png, info);
-  data.resize(static_cast<size_t>(w) * h * 3);
-  rows.resize(h);
-  for (int y = 0; y < h; ++y) rows[y] = data.data() + static_cast<size_t>(y) * w * 3;
-  png_read_image(png, rows.data());
-  png_destroy_read_struct(&png, &info, nullptr);
-  image = Image(w, h);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c) image.pixels[i][c] = srgb_decode(data[3 * i + c] / 255.0f);
   return image;
 }
 

@@ -81,15 +81,17 @@ void check_mtl(const std::string& mtl, const LoadOptions& options) {
   });
 }
 
-void check_estimate(const std::string& path, double estimate, const std::string& what, const LoadOptions& options) {
+std::uint64_t check_estimate(const std::string& path, double estimate, const std::string& what,
+                             const LoadOptions& options) {
   if (estimate > static_cast<double>(options.memory_limit())) {
     throw Error(path + ": " + what + " would need about " + format_bytes(static_cast<std::uint64_t>(estimate)) +
                 " to import, more than the memory limit of " + format_bytes(options.memory_limit()) +
                 " (--max-memory)");
   }
+  return static_cast<std::uint64_t>(estimate);
 }
 
-void check_obj(const std::string& path, const std::string& text, const LoadOptions& options) {
+std::uint64_t check_obj(const std::string& path, const std::string& text, const LoadOptions& options) {
   double corners = 0, vertices = 0;
   std::size_t line_no = 0;
   for_each_line(text, [&](std::string_view raw) {
@@ -114,15 +116,15 @@ void check_obj(const std::string& path, const std::string& text, const LoadOptio
       }
     }
   });
-  check_estimate(path, corners * kObjBytesPerCorner + vertices * kObjBytesPerVertex,
-                 std::to_string(static_cast<std::uint64_t>(corners)) + " face corners and " +
-                     std::to_string(static_cast<std::uint64_t>(vertices)) + " vertices",
-                 options);
+  return check_estimate(path, corners * kObjBytesPerCorner + vertices * kObjBytesPerVertex,
+                        std::to_string(static_cast<std::uint64_t>(corners)) + " face corners and " +
+                            std::to_string(static_cast<std::uint64_t>(vertices)) + " vertices",
+                        options);
 }
 
 }  // namespace
 
-void check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
+std::uint64_t check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
   const std::string text = read_file(path, options);
   if (ext == ".obj") return check_obj(path, text, options);
   std::uint32_t count = 0;
@@ -138,7 +140,8 @@ void check_assimp_input(const std::string& path, const std::string& ext, const L
     return check_estimate(path, facets / 2 * kStlBytesPerTriangle,
                           std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
   }
-  check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()), options);
+  return check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()),
+                        options);
 }
 
 }  // namespace valgus

@@ -6,13 +6,15 @@
 // face with no limit.
 #include <valgus/scene_io.h>
 
+#include <cstdint>
 #include <string>
 
 namespace valgus {
 
 // `ext`: the lower-case extension with its dot. Throws valgus::Error
 // "path: ..." for a reference leaving the file's folder (file_access.h) or
-// when importing would need more than options.memory_limit().
-void check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options);
+// when importing would need more than options.memory_limit(). Returns the
+// estimate of what importing will need (the file's textures get the rest).
+std::uint64_t check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options);
 
 }  // namespace valgus

@@ -1,6 +1,7 @@
 #include "scene/assimp_import.h"
 
 #include "geometry/weld.h"
+#include "scene/file_access.h"
 #include "scene/spot_cone.h"
 #include "scene/texture_files.h"
 
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 
 namespace valgus {
@@ -50,7 +50,7 @@ glm::vec3 color_or(const aiMaterial& m, const char* key, unsigned type, unsigned
 class Flattener {
  public:
   Flattener(const aiScene& scene, const std::string& path, const AssimpOptions& options)
-      : scene_(scene), path_(path), options_(options) {}
+      : scene_(scene), path_(path), options_(options), texture_budget_(options.load, options.geometry_bytes) {}
 
   MeshFile run() {
     add_node(*scene_.mRootNode, glm::dmat4(1.0));
@@ -282,12 +282,14 @@ class Flattener {
       Sampler sampler;
       sampler.wrap_s = mode[0] == aiTextureMapMode_Clamp ? TextureWrap::clamp_to_edge : TextureWrap::repeat;
       sampler.wrap_t = mode[1] == aiTextureMapMode_Clamp ? TextureWrap::clamp_to_edge : TextureWrap::repeat;
-      std::string relative = file.C_Str();
-      std::replace(relative.begin(), relative.end(), '\\', '/');  // files written on Windows
-      const std::string full = (std::filesystem::path(path_).parent_path() / relative).string();
-      const std::string where = path_ + ": material \"" + name + "\": " + map.key + ": ";
-      out[map.slot].index = mtl_textures_.index(full, map.encoding,
-                                                [&] { return load_texture(full, nullptr, map.encoding, sampler, where); });
+      const std::string relative = file.C_Str();  // resolve_reference reads '\\' as '/', as assimp does
+      const std::string where = path_ + ": material \"" + name + "\": " + map.key;
+      // check_assimp_input refused what the MTL's text names outside the
+      // folder; this checks the path assimp itself read from it.
+      const std::string full = resolve_reference(path_, relative, where, options_.load);
+      out[map.slot].index = mtl_textures_.index(full, map.encoding, [&] {
+        return load_texture(full, nullptr, map.encoding, sampler, where + ": ", texture_budget_);
+      });
     }
     return out;
   }
@@ -379,6 +381,7 @@ class Flattener {
   bool has_colors_ = false;
   bool all_tangents_ = true;
   TextureTable mtl_textures_;
+  TextureBudget texture_budget_;
   std::map<unsigned, std::uint32_t> material_index_;
 };
 

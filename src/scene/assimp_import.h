@@ -22,6 +22,11 @@ struct AssimpOptions {
   // indexed like assimp's materials (the file's order). Null for other
   // formats, whose texture maps (MTL map_Kd, ...) come from assimp.
   GltfTextures* gltf_textures = nullptr;  // its textures are moved out
+  // Other formats' texture maps: the file-access policy and memory limit
+  // they are read under, and what the geometry was estimated to need
+  // (check_assimp_input), which the textures' budget starts from.
+  LoadOptions load;
+  std::uint64_t geometry_bytes = 0;
 };
 
 MeshFile import_with_assimp(const std::string& path, const AssimpOptions& options);

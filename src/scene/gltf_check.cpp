@@ -91,6 +91,17 @@ static int base64_value(char ch) {
   return -1;
 }
 
+std::string data_uri_bytes(const json::Node& uri) {
+  const std::string u = uri.string();
+  const std::size_t comma = u.find(',');
+  if (comma == std::string::npos || u.rfind(";base64", comma) == std::string::npos) {
+    uri.fail("only base64 data URIs are supported");
+  }
+  auto decoded = decode_base64(u.substr(comma + 1));
+  if (!decoded) uri.fail("invalid base64 data");
+  return std::move(*decoded);
+}
+
 // Strict: padding only at the end, and only as much as the length needs.
 std::optional<std::string> decode_base64(const std::string& text) {
   const std::size_t data = text.find_last_not_of('=') + 1;
@@ -224,13 +235,7 @@ class Checker {
       if (auto uri = b.member("uri")) {
         const std::string u = uri->string();
         if (u.rfind("data:", 0) == 0) {
-          const std::size_t comma = u.find(',');
-          if (comma == std::string::npos || u.rfind(";base64", comma) == std::string::npos) {
-            uri->fail("only base64 data URIs are supported");
-          }
-          auto decoded = decode_base64(u.substr(comma + 1));
-          if (!decoded) uri->fail("invalid base64 data");
-          data = &decoded_.emplace_back(std::move(*decoded));
+          data = &decoded_.emplace_back(data_uri_bytes(*uri));
           source = "its data URI";
         } else {
           const std::string file = referenced_file(*uri);
@@ -507,6 +512,7 @@ class Checker {
   long double estimate_ = 0;
 
  public:
+  long double estimate() const { return estimate_; }
   std::vector<std::string_view> buffers_;
   std::vector<View> views_;
   std::vector<Accessor> accessors_;
@@ -576,6 +582,7 @@ GltfData check_gltf(const std::string& path, const LoadOptions& options) {
   data.buffers.assign(checker.buffers_.begin(), checker.buffers_.end());
   data.views = std::move(checker.views_);
   data.extras = read_extras(root);
+  data.geometry_bytes = static_cast<std::uint64_t>(checker.estimate());
   return data;
 }
 

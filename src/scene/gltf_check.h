@@ -33,6 +33,9 @@ struct GltfData {
   std::vector<std::string> buffers;
   std::vector<GltfBufferView> views;
   GltfExtras extras;
+  // What loading the buffers, accessors and node copies was estimated to
+  // need: the textures get what the memory limit leaves.
+  std::uint64_t geometry_bytes = 0;
 };
 
 // Throws valgus::Error "path: what" (with the JSON key, or line:column for
@@ -47,6 +50,10 @@ struct GltfData {
 // are named as unsupported.
 GltfData check_gltf(const std::string& path, const LoadOptions& options);
 
+// The bytes of a `uri` node holding a data: URI ("data:<type>;base64,<data>");
+// throws valgus::Error "<key>: only base64 data URIs are supported" or
+// "<key>: invalid base64 data".
+std::string data_uri_bytes(const json::Node& uri);
 // The payload of a base64 data: URI (the text after the comma); nullopt
 // for a character outside the base64 alphabet.
 std::optional<std::string> decode_base64(const std::string& text);

@@ -4,16 +4,13 @@
 // sRGB, the others linear data.
 #include "scene/gltf_textures.h"
 
+#include "scene/file_access.h"
 #include "scene/texture_files.h"
 
 #include <valgus/error.h>
 
-#include <filesystem>
-
 namespace valgus {
 namespace {
-
-namespace fs = std::filesystem;
 
 TextureWrap wrap_of(const json::Node& n) {
   switch (n.integer()) {
@@ -26,7 +23,8 @@ TextureWrap wrap_of(const json::Node& n) {
 
 class Reader {
  public:
-  Reader(const std::string& path, const GltfData& data) : path_(path), data_(data), root_(data.doc, "", path) {}
+  Reader(const std::string& path, const GltfData& data, const LoadOptions& options)
+      : path_(path), data_(data), root_(data.doc, "", path), budget_(options, data.geometry_bytes) {}
 
   GltfTextures run() {
     GltfTextures out;
@@ -124,7 +122,7 @@ class Reader {
     return s;
   }
 
-  Texture texture(const json::Node& t, TextureEncoding encoding, const std::string& where) const {
+  Texture texture(const json::Node& t, TextureEncoding encoding, const std::string& where) {
     const auto source = t.member("source");
     if (!source) {
       const auto ext = t.member("extensions");
@@ -141,16 +139,14 @@ class Reader {
     if (auto uri = image.member("uri")) {
       const std::string u = uri->string();
       if (u.rfind("data:", 0) == 0) {
-        const std::size_t comma = u.find(',');
-        if (comma == std::string::npos || u.rfind(";base64", comma) == std::string::npos) {
-          uri->fail("only base64 data URIs are supported");
-        }
-        const auto bytes = decode_base64(u.substr(comma + 1));
-        if (!bytes) uri->fail("invalid base64 data");
-        return load_texture(image.path() + " (data URI)", &*bytes, encoding, s, where);
+        const std::string bytes = data_uri_bytes(*uri);
+        return load_texture(image.path() + " (data URI)", &bytes, encoding, s, where, budget_);
       }
-      const fs::path file = fs::path(path_).parent_path() / percent_decode(u);
-      return load_texture(file.string(), nullptr, encoding, s, where);
+      // check_gltf refused the same already; the file read is the one the
+      // policy resolved, not a second join of the uri.
+      const std::string file = resolve_reference(path_, percent_decode(u), path_ + ": " + uri->path(),
+                                                 budget_.options(), u);
+      return load_texture(file, nullptr, encoding, s, where, budget_);
     }
     const auto view_index = image.member("bufferView");
     if (!view_index) image.fail("has neither uri nor bufferView");
@@ -158,17 +154,21 @@ class Reader {
     if (v < 0 || static_cast<std::size_t>(v) >= data_.views.size()) view_index->fail("no bufferViews[" + std::to_string(v) + "]");
     const GltfBufferView& view = data_.views[static_cast<std::size_t>(v)];
     const std::string bytes = data_.buffers[view.buffer].substr(view.offset, view.length);
-    return load_texture(image.path() + " (bufferViews[" + std::to_string(v) + "])", &bytes, encoding, s, where);
+    return load_texture(image.path() + " (bufferViews[" + std::to_string(v) + "])", &bytes, encoding, s, where,
+                        budget_);
   }
 
   const std::string& path_;
   const GltfData& data_;
   const json::Node root_;
   TextureTable table_;
+  TextureBudget budget_;
 };
 
 }  // namespace
 
-GltfTextures read_gltf_textures(const std::string& path, const GltfData& data) { return Reader(path, data).run(); }
+GltfTextures read_gltf_textures(const std::string& path, const GltfData& data, const LoadOptions& options) {
+  return Reader(path, data, options).run();
+}
 
 }  // namespace valgus

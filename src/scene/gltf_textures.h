@@ -18,7 +18,9 @@ struct GltfTextures {
 
 // Throws valgus::Error "path: materials[i].normalTexture...: what" for bad
 // references, texCoord sets other than 0 and 1, unknown sampler codes, and
-// images that are missing, corrupt, too large or not PNG/JPEG.
-GltfTextures read_gltf_textures(const std::string& path, const GltfData& data);
+// images that are missing, corrupt, too large or not PNG/JPEG, image uris
+// that leave the model's folder (file_access.h), and textures beyond what
+// options.memory_limit() leaves after data.geometry_bytes.
+GltfTextures read_gltf_textures(const std::string& path, const GltfData& data, const LoadOptions& options);
 
 }  // namespace valgus

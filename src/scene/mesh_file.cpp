@@ -69,7 +69,7 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
   if (ext == ".ply") {
     file = read_ply(path, read_file(path, options), options.memory_limit());
   } else if (ext == ".png") {
-    const HeightMap map = read_height_png(path);
+    const HeightMap map = read_height_png(path, options.memory_limit());
     // The grid mesh: a position and a normal per sample, two triangles per cell.
     const double estimate = double(map.samples.size()) * (12 + 12 + 2 * 12);
     if (estimate > double(options.memory_limit()))
@@ -78,15 +78,16 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
     file.mesh = height_field_mesh(map.width, map.height, map.samples);
   } else if (ext == ".gltf" || ext == ".glb") {
     const GltfData data = check_gltf(path, options);
-    GltfTextures textures = read_gltf_textures(path, data);
+    GltfTextures textures = read_gltf_textures(path, data, options);
     AssimpOptions assimp;
     assimp.gltf = true;
     assimp.gltf_extras = &data.extras;
     assimp.gltf_textures = &textures;
     file = import_with_assimp(path, assimp);
   } else {
-    check_assimp_input(path, ext, options);
     AssimpOptions assimp;
+    assimp.geometry_bytes = check_assimp_input(path, ext, options);
+    assimp.load = options;
     assimp.keep_normals = ext != ".stl";
     file = import_with_assimp(path, assimp);
   }

@@ -42,11 +42,13 @@ std::vector<glm::vec3> png_ramp(const json::Node& node, const std::filesystem::p
   const std::string path = (base_dir / node.string()).string();
   Image image;
   try {
-    image = read_png(path);
+    // The width is refused from the header, before the rows are decoded.
+    image = read_png(path, [&](const ImageHeader& header) {
+      if (header.width > 4096) throw Error(path + ": a ramp image is at most 4096 pixels wide");
+    });
   } catch (const Error& e) {
     node.fail(e.what());
   }
-  if (image.width > 4096) node.fail(path + ": a ramp image is at most 4096 pixels wide");
   return std::vector<glm::vec3>(image.pixels.begin(), image.pixels.begin() + image.width);
 }
 

@@ -25,9 +25,19 @@ void check_image_size(std::int64_t width, std::int64_t height, const std::string
   }
 }
 
+std::uint64_t decoded_image_bytes(const ImageHeader& header) {
+  return std::uint64_t(header.width) * std::uint64_t(header.height) * std::uint64_t(header.channels) *
+         (header.bit_depth == 16 ? 2 : 1);
+}
+
 DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
-  if (starts_with(bytes, size, "\x89PNG\r\n\x1a\n", 8)) return decode_png(bytes, size, name);
-  if (starts_with(bytes, size, "\xff\xd8\xff", 3)) return decode_jpeg(bytes, size, name);
+  return decode_image(bytes, size, name, {});
+}
+
+DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                          const ImageHeaderCheck& check) {
+  if (starts_with(bytes, size, "\x89PNG\r\n\x1a\n", 8)) return decode_png(bytes, size, name, check);
+  if (starts_with(bytes, size, "\xff\xd8\xff", 3)) return decode_jpeg(bytes, size, name, check);
   if (starts_with(bytes, size, "\xabKTX 20\xbb", 8)) {
     throw Error(name + ": KTX2 images (KHR_texture_basisu) are not supported; use PNG or JPEG");
   }

@@ -28,20 +28,18 @@ struct JpegErrors {
 
 void ignore_message(j_common_ptr, int) {}
 
-enum class Outcome { ok, corrupt, unsupported_colour, too_large };
+enum class Outcome { ok, corrupt, unsupported_colour };
 
+// Runs in the setjmp frame: no object with a destructor is made here. The
+// size checks may throw valgus::Error, which the caller turns into cleanup.
 Outcome decode(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std::uint8_t* bytes, std::size_t size,
-               DecodedImage& out, std::vector<JSAMPROW>& rows) {
+               DecodedImage& out, std::vector<JSAMPROW>& rows, const std::string& name,
+               const ImageHeaderCheck& check) {
   if (setjmp(errors.jump)) return Outcome::corrupt;
   jpeg_create_decompress(&jpeg);
   jpeg_mem_src(&jpeg, bytes, static_cast<unsigned long>(size));
   jpeg_read_header(&jpeg, TRUE);
-  if (jpeg.image_width > kMaxTextureSide || jpeg.image_height > kMaxTextureSide ||
-      std::int64_t{jpeg.image_width} * jpeg.image_height > kMaxTextureTexels) {
-    out.width = static_cast<int>(jpeg.image_width);
-    out.height = static_cast<int>(jpeg.image_height);
-    return Outcome::too_large;
-  }
+  check_image_size(jpeg.image_width, jpeg.image_height, name);
   // Grey stays grey; YCbCr and RGB become RGB. CMYK/YCCK (Adobe) JPEGs have
   // no meaning as a glTF texture.
   if (jpeg.jpeg_color_space == JCS_GRAYSCALE) {
@@ -50,6 +48,10 @@ Outcome decode(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std::uint
     jpeg.out_color_space = JCS_RGB;
   } else {
     return Outcome::unsupported_colour;
+  }
+  if (check) {
+    check({static_cast<int>(jpeg.image_width), static_cast<int>(jpeg.image_height),
+           jpeg.out_color_space == JCS_GRAYSCALE ? 1 : 3, 8});
   }
   jpeg_start_decompress(&jpeg);
   out.width = static_cast<int>(jpeg.output_width);
@@ -80,7 +82,8 @@ Outcome decode(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std::uint
 
 }  // namespace
 
-DecodedImage decode_jpeg(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
+DecodedImage decode_jpeg(const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                         const ImageHeaderCheck& check) {
   jpeg_decompress_struct jpeg{};
   JpegErrors errors{};
   jpeg.err = jpeg_std_error(&errors.manager);
@@ -88,15 +91,20 @@ DecodedImage decode_jpeg(const std::uint8_t* bytes, std::size_t size, const std:
   errors.manager.emit_message = ignore_message;
   DecodedImage out;
   std::vector<JSAMPROW> rows;
-  const Outcome outcome = decode(jpeg, errors, bytes, size, out, rows);
+  Outcome outcome;
+  try {
+    outcome = decode(jpeg, errors, bytes, size, out, rows, name, check);
+  } catch (...) {  // a size check refused the image (jpeg_destroy is safe on a struct never created)
+    jpeg_destroy_decompress(&jpeg);
+    throw;
+  }
   jpeg_destroy_decompress(&jpeg);
   switch (outcome) {
     case Outcome::ok: return out;
     case Outcome::corrupt: throw Error(name + ": corrupt JPEG: " + errors.message);
-    case Outcome::unsupported_colour: throw Error(name + ": JPEG in CMYK/YCCK colour is not supported (only grey and RGB)");
-    case Outcome::too_large: check_image_size(out.width, out.height, name);
+    case Outcome::unsupported_colour: break;
   }
-  throw Error(name + ": JPEG image of size 0");
+  throw Error(name + ": JPEG in CMYK/YCCK colour is not supported (only grey and RGB)");
 }
 
 }  // namespace valgus

@@ -1,7 +1,10 @@
 // make_texture: codes to linear floats once, at load, so that filtering (the
 // mipmaps, bilinear and trilinear sampling) averages light, not codes.
+#include "texture/image_header.h"
+
 #include <valgus/texture.h>
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -22,6 +25,18 @@ std::vector<float> code_table(unsigned max_code, bool srgb) {
 }
 
 }  // namespace
+
+std::uint64_t texture_bytes(const ImageHeader& header, const Sampler& sampler) {
+  std::uint64_t w = header.width, h = header.height;
+  std::uint64_t texels = w * h;
+  // The same halving as next_mip_level, level by level.
+  while (uses_mipmaps(sampler.min) && (w > 1 || h > 1)) {
+    w = std::max<std::uint64_t>(1, w / 2);
+    h = std::max<std::uint64_t>(1, h / 2);
+    texels += w * h;
+  }
+  return texels * std::uint64_t(header.channels) * sizeof(float);
+}
 
 Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const Sampler& sampler, std::string source) {
   Texture texture;

@@ -2,6 +2,8 @@
 // message is kept and turned into valgus::Error once libpng has unwound.
 #include "texture/decoders.h"
 
+#include "image/libpng_support.h"
+
 #include <valgus/error.h>
 
 #include <png.h>
@@ -17,15 +19,7 @@ struct PngInput {
   const std::uint8_t* bytes;
   std::size_t size;
   std::size_t offset;
-  std::string error;
 };
-
-[[noreturn]] void fail(png_structp png, png_const_charp message) {
-  static_cast<PngInput*>(png_get_error_ptr(png))->error = message;
-  std::longjmp(png_jmpbuf(png), 1);
-}
-
-void ignore_warning(png_structp, png_const_charp) {}
 
 void read_bytes(png_structp png, png_bytep out, png_size_t count) {
   auto* in = static_cast<PngInput*>(png_get_io_ptr(png));
@@ -37,7 +31,7 @@ void read_bytes(png_structp png, png_bytep out, png_size_t count) {
 // Everything that may not be jumped over by longjmp (objects with
 // destructors) lives outside the setjmp frame, in the caller.
 bool decode(png_structp png, png_infop info, DecodedImage& out, std::vector<png_bytep>& rows,
-            const std::string& name) {
+            const std::string& name, const ImageHeaderCheck& check) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_info(png, info);
   check_image_size(png_get_image_width(png, info), png_get_image_height(png, info), name);
@@ -51,6 +45,7 @@ bool decode(png_structp png, png_infop info, DecodedImage& out, std::vector<png_
   out.height = static_cast<int>(png_get_image_height(png, info));
   out.channels = png_get_channels(png, info);
   out.bit_depth = png_get_bit_depth(png, info);
+  if (check) check({out.width, out.height, out.channels, out.bit_depth});
   const std::size_t row_bytes = png_get_rowbytes(png, info);
   out.samples.resize(row_bytes * out.height);
   rows.resize(out.height);
@@ -62,9 +57,12 @@ bool decode(png_structp png, png_infop info, DecodedImage& out, std::vector<png_
 
 }  // namespace
 
-DecodedImage decode_png(const std::uint8_t* bytes, std::size_t size, const std::string& name) {
-  PngInput in{bytes, size, 0, {}};
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &in, fail, ignore_warning);
+DecodedImage decode_png(const std::uint8_t* bytes, std::size_t size, const std::string& name,
+                        const ImageHeaderCheck& check) {
+  PngInput in{bytes, size, 0};
+  std::string error;
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &error, png_support::on_error, png_support::on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
@@ -75,13 +73,13 @@ DecodedImage decode_png(const std::uint8_t* bytes, std::size_t size, const std::
   std::vector<png_bytep> rows;
   bool ok = false;
   try {
-    ok = decode(png, info, out, rows, name);
+    ok = decode(png, info, out, rows, name, check);
   } catch (...) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw;
   }
   png_destroy_read_struct(&png, &info, nullptr);
-  if (!ok) throw Error(name + ": corrupt PNG: " + in.error);
+  if (!ok) throw Error(name + ": corrupt PNG: " + error);
   return out;
 }
 

@@ -123,7 +123,10 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
           if (next < hits && t.index[next] == i) {
             const SampleKey key{t.key[next], static_cast<std::uint32_t>(k), 0, 0};
             const glm::vec3 dir(t.rays[i].ray.dir_x, t.rays[i].ray.dir_y, t.rays[i].ray.dir_z);
-            t.sum[i] += whitted.shade(t.point[next], dir, 0, 1.0f, key, c, t.visible.data() + next, stride);
+            // Without lights `visible` is empty and its data() may be null: no
+            // offset from it (undefined behaviour, UBSan), and shade reads none.
+            const float* seen = lights.empty() ? nullptr : t.visible.data() + next;
+            t.sum[i] += whitted.shade(t.point[next], dir, 0, 1.0f, key, c, seen, stride);
             ++next;
           } else {
             t.sum[i] += whitted.background();

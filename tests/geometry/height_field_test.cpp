@@ -11,7 +11,7 @@ namespace {
 const std::string kData = std::string(VALGUS_SOURCE_DIR) + "/tests/data/";
 
 TEST(GeometryHeightField, SixteenBitPngCodesOver65535) {
-  const HeightMap map = read_height_png(kData + "height16.png");
+  const HeightMap map = read_height_png(kData + "height16.png", 1u << 20);
   ASSERT_EQ(map.width, 3);
   ASSERT_EQ(map.height, 2);
   const float codes[] = {0, 1, 65535, 32768, 1000, 2};
@@ -20,7 +20,7 @@ TEST(GeometryHeightField, SixteenBitPngCodesOver65535) {
 
 TEST(GeometryHeightField, ColourPngIsRefused) {
   try {
-    read_height_png(kData + "not_gray.png");
+    read_height_png(kData + "not_gray.png", 1u << 20);
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), kData + "not_gray.png: a height map must be a grayscale PNG");

@@ -17,7 +17,10 @@ LD_LIBRARY_PATH="$work/prefix/lib" "$work/build/consumer_shared"
 "$work/build/consumer_static"
 export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig"
 # shellcheck disable=SC2046
-c++ -std=c++20 -O1 "$work/consumer.cpp" -o "$work/consumer_pc" $(pkg-config --static --cflags --libs valgus)
+# CXX, CXXFLAGS and LDFLAGS: the sanitizer build's (CMakeLists.txt), which
+# the consumer must share to link its instrumented library; CMake reads them too.
+# shellcheck disable=SC2086
+${CXX:-c++} -std=c++20 -O1 ${CXXFLAGS:-} "$work/consumer.cpp" -o "$work/consumer_pc" $(pkg-config --static --cflags --libs valgus) ${LDFLAGS:-}
 LD_LIBRARY_PATH="$work/prefix/lib" "$work/consumer_pc"
 # The installed command finds its library through its RPATH, and its tables inside it.
 cd "$work" && "$work/prefix/bin/valgus" color convert --to lab white

@@ -155,7 +155,10 @@ def test_uint8_render_is_what_valgus_render_writes(tmp_path):
     if not os.path.exists(binary):
         pytest.skip("no valgus binary at " + binary)
     path = os.path.join(SOURCE, "examples", "spot.json")
-    subprocess.run([binary, "render", path, "-o", str(tmp_path / "cli.png")], check=True, timeout=60)
+    # Under the sanitizer build (docs/robustness.md) the interpreter has the
+    # sanitizer runtime preloaded for the module; the command carries its own.
+    env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+    subprocess.run([binary, "render", path, "-o", str(tmp_path / "cli.png")], check=True, timeout=60, env=env)
     codes = valgus.render(valgus.load_scene(path), dtype=np.uint8)
     valgus.write_png(str(tmp_path / "py.png"), codes)
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
