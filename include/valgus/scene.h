@@ -152,10 +152,17 @@ enum class ShadowMethod { ray, map };
 inline constexpr int kDefaultShadowMapSize = 2048;  // texels along a map's side
 inline constexpr int kMinShadowMapSize = 16, kMaxShadowMapSize = 8192;
 
+// Anti-aliasing (docs/design.md, "Multisampling"): samples per pixel of the
+// rasterizer's multisampling, and N of N x N supersampling.
+inline constexpr int kMaxSupersampling = 16;
+constexpr bool is_msaa_count(int n) { return n == 1 || n == 2 || n == 4 || n == 8 || n == 16; }
+
 struct Scene {
   int width = 640;
   int height = 480;
   glm::vec3 background{0, 0, 0};
+  int msaa = 1;  // 1, 2, 4, 8 or 16 standard sample positions; shading once per pixel and triangle
+  int ssaa = 1;  // N x N shaded samples per pixel, 1 ... kMaxSupersampling
   Camera camera;
   CameraAnimation camera_animation;
   glm::vec3 ambient{0, 0, 0};  // A

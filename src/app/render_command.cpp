@@ -45,6 +45,7 @@ struct RenderArgs {
   std::string output;
   int width = 0, height = 0;
   int threads = 0;
+  int msaa = 0, ssaa = 0;  // 0: the scene's (image.msaa, image.ssaa)
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
@@ -138,6 +139,8 @@ Scene load_input(const RenderArgs& args, const LoadOptions& options) {
   }
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
+  if (args.msaa) scene.msaa = args.msaa;
+  if (args.ssaa) scene.ssaa = args.ssaa;
   apply_camera_overrides(scene.camera, view);
   return scene;
 }
@@ -167,9 +170,13 @@ void display(const RenderArgs& args, Image& image) {
 // writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
 constexpr double kExrBytesPerPixel = 24, kSrgbBytesPerPixel = 8;
 
+// Supersampling renders N x N times the pixels as linear floats first.
+constexpr double kSupersampleBytesPerPixel = 12;
+
 void check_image_memory(const std::string& output, const Scene& scene, bool linear, const LoadOptions& options) {
-  const double bytes = static_cast<double>(scene.width) * scene.height *
-                       (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel);
+  const double pixels = static_cast<double>(scene.width) * scene.height;
+  const double bytes = pixels * (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel) +
+                       (scene.ssaa > 1 ? pixels * scene.ssaa * scene.ssaa * kSupersampleBytesPerPixel : 0.0);
   if (bytes > static_cast<double>(options.memory_limit())) {
     throw Error(output + ": a " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
                 (linear ? " float" : " 8-bit") + " image needs about " +
@@ -297,6 +304,8 @@ void run(const RenderArgs& args) {
   RenderTimeout timeout(args.timeout_s);
   Scene scene = load_input(args, options);
   const bool ray = args.renderer == "ray";
+  if (ray && (args.msaa > 1 || args.ssaa > 1))
+    throw CLI::ValidationError("--msaa/--ssaa", "anti-aliasing the rasterizer; the ray tracer takes --spp");
   check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
   RenderStats stats;
@@ -400,6 +409,14 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", args->width, "image width, overrides the scene (default: the scene's; 800 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", args->height, "image height, overrides the scene (default: the scene's; 600 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--msaa", args->msaa,
+                  "rasterizer multisampling: 1, 2, 4, 8 or 16 standard sample positions per pixel, shaded once per "
+                  "pixel and triangle (default: the scene's image.msaa, else 1)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  cmd->add_option("--ssaa", args->ssaa,
+                  "rasterizer supersampling: N x N samples per pixel, each shaded, for reference renders "
+                  "(default: the scene's image.ssaa, else 1)")
+      ->check(CLI::Range(1, kMaxSupersampling));
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once (default 1)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");

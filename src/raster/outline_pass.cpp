@@ -9,11 +9,12 @@
 
 namespace valgus::raster {
 
-bool OutlinePass::begin(const Scene& scene) {
+bool OutlinePass::begin(const Scene& scene, int width, int height) {
   const bool any = std::any_of(scene.objects.begin(), scene.objects.end(),
                                [](const Object& o) { return o.outline.enabled; });
   if (!any) return false;
-  width_ = scene.width, height_ = scene.height;
+  width_ = width, height_ = height;
+  pixel_scale_ = float(width) / float(scene.width);
   const std::size_t n = std::size_t(width_) * height_;
   depth_.resize(n);
   if (ink_.size() != n) ink_.assign(n, Ink{});
@@ -64,7 +65,8 @@ void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& sty
   const glm::vec3 q = ndc_to_window(glm::vec3(b) / b.w, width_, height_);
   const glm::vec2 d(q.x - p.x, q.y - p.y);
   const float len2 = glm::dot(d, d), len = std::sqrt(len2);
-  const float r = 0.5f * style.width_px;
+  const float r = 0.5f * style.width_px * pixel_scale_;
+  const float dash_px = style.dash_px * pixel_scale_;
   const float reach = r + 1.0f;  // coverage reaches r + 1/2 from the centre line
   // Walk the major axis; each column (row) visits a band about the centre line.
   const bool x_major = std::abs(d.x) >= std::abs(d.y);
@@ -95,7 +97,7 @@ void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& sty
       if (ink.visible == 0 && ink.hidden == 0) touched_.push_back(static_cast<std::uint32_t>(i));
       if (visible) {
         if (coverage > ink.visible) ink.visible = coverage, ink.visible_object = object;
-      } else if (style.hidden_dashed && std::fmod(t * len, 2 * style.dash_px) < style.dash_px) {
+      } else if (style.hidden_dashed && std::fmod(t * len, 2 * dash_px) < dash_px) {
         if (coverage > ink.hidden) ink.hidden = coverage, ink.hidden_object = object;
       }
     }

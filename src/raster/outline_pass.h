@@ -19,8 +19,10 @@ namespace valgus::raster {
 
 class OutlinePass {
  public:
-  // Whether the scene has outlines; if so, sizes the depth buffer.
-  bool begin(const Scene& scene);
+  // Whether the scene has outlines; if so, sizes the depth buffer for a
+  // width x height frame (supersampling: N times the image's, with line
+  // widths and dashes scaled by N, so they keep their size in the image).
+  bool begin(const Scene& scene, int width, int height);
   // Keeps a tile's resolved depths (called per tile, tiles in parallel).
   void store_depth(const TileBuffers& buffers, const TileRect& rect);
   // Draws every outlined object's lines into the shaded image.
@@ -38,6 +40,7 @@ class OutlinePass {
   float offset_depth(int x, int y, float reach) const;
 
   int width_ = 0, height_ = 0;
+  float pixel_scale_ = 1;  // frame pixels per image pixel
   std::vector<float> depth_;  // window depth of the whole frame
   std::vector<Ink> ink_;
   std::vector<std::uint32_t> touched_;  // pixels with ink, cleared after compositing

@@ -10,6 +10,7 @@
 // No include guard: each including file compiles it for its own target.
 #include <hwy/highway.h>
 
+#include "raster/sample_pattern.h"
 #include "raster/tile.h"
 #include "raster/transform.h"
 
@@ -126,7 +127,7 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 template <int kLog2>
 HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::int64_t (&bias)[3], int x0, int y0,
                              int y1, int width, float dz1, float dz2, const TileRect& rect, std::uint32_t id,
-                             TileBuffers& buf, bool& won) {
+                             float* depth, std::uint32_t* ids, bool& won) {
   const hn::ScalableTag<std::int32_t> di;
   const hn::RebindToFloat<decltype(di)> df;
   constexpr int kMaxLanes = 16;
@@ -166,9 +167,9 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
       for (; bits; bits &= bits - 1) {
         const int j = std::countr_zero(bits);
         const int index = (y + (j >> kLog2) - rect.y0) * kTileSize + (x0 + (j & (kWide - 1)) - rect.x0);
-        if (zs[j] < buf.depth[index]) {
-          buf.depth[index] = zs[j];
-          buf.id[index] = id;
+        if (zs[j] < depth[index]) {
+          depth[index] = zs[j];
+          ids[index] = id;
           won = true;
         }
       }
@@ -178,12 +179,30 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
   return true;
 }
 
-// Depth-tests the triangle's pixels inside the tile; returns whether it won
-// any. On success `planes` holds its barycentric planes over the tile.
+// q_k = lambda_k / w_k = E_k / (2A w_k), from the unbiased edge values at
+// the pixel (x0, y0), moved back to the tile's first pixel. Planes are
+// stored in the order of the vertices they interpolate from (see
+// Corners::source_vertex).
+void bary_planes(const Corners& t, const Edge (&e)[3], const std::int64_t (&bias)[3], int x0, int y0,
+                 const TileRect& rect, BaryPlanes& planes) {
+  for (int k = 0; k < 3; ++k) {
+    const double scale = t.inv_area2 * t.inv_w[k];
+    const double gx = double(e[k].step_x) * scale, gy = double(e[k].step_y) * scale;
+    const int j = t.source_vertex(k);
+    planes.c[j] = float(double(e[k].value - bias[k]) * scale - gx * (x0 - rect.x0) - gy * (y0 - rect.y0));
+    planes.gx[j] = float(gx);
+    planes.gy[j] = float(gy);
+  }
+}
+
+// Depth-tests the triangle's pixels inside the tile against the tile's
+// `depth` and `ids` planes; returns whether it won any. On success
+// `planes`, unless null, holds its barycentric planes over the tile.
 // Each row is reduced to its span of covered pixels by solving
 // E_k + i step_x,k >= 0 exactly in integers, so the inner loop is a plain
 // depth test with no per-pixel edge tests.
-bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuffers& buf, BaryPlanes& planes) {
+bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, float* depth_plane, std::uint32_t* id_plane,
+               BaryPlanes* planes) {
   const int x0 = std::max(t.box.min_x, rect.x0), x1 = std::min(t.box.max_x + 1, rect.x1);
   const int y0 = std::max(t.box.min_y, rect.y0), y1 = std::min(t.box.max_y + 1, rect.y1);
   if (x0 >= x1 || y0 >= y1) return false;
@@ -202,9 +221,9 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
   bool won = false;
   std::int64_t row[3] = {e[0].value, e[1].value, e[2].value};
   const bool blocks = width * (y1 - y0) > 4 &&
-                      (width <= 4 ? NarrowBlocks<2>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
-                       : width <= 8  ? NarrowBlocks<3>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
-                       : width <= 16 ? NarrowBlocks<4>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, buf, won)
+                      (width <= 4 ? NarrowBlocks<2>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, depth_plane, id_plane, won)
+                       : width <= 8  ? NarrowBlocks<3>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, depth_plane, id_plane, won)
+                       : width <= 16 ? NarrowBlocks<4>(t, e, bias, x0, y0, y1, width, dz1, dz2, rect, id, depth_plane, id_plane, won)
                                      : false);
   if (blocks) {
     // done SIMD-wide
@@ -212,8 +231,8 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
     // Narrow boxes (most small triangles): testing each pixel centre costs
     // less than the spans' divisions.
     for (int y = y0; y < y1; ++y, row[0] += e[0].step_y, row[1] += e[1].step_y, row[2] += e[2].step_y) {
-      float* depth = buf.depth + (y - rect.y0) * kTileSize - rect.x0;
-      std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
+      float* depth = depth_plane + (y - rect.y0) * kTileSize - rect.x0;
+      std::uint32_t* ids = id_plane + (y - rect.y0) * kTileSize - rect.x0;
       for (int i = 0; i < width; ++i) {
         const std::int64_t w0 = row[0] + e[0].step_x * i, w1 = row[1] + e[1].step_x * i,
                            w2 = row[2] + e[2].step_x * i;
@@ -243,8 +262,8 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
     const int xa = x0 + int(first), xb = x0 + int(last) + 1;
     const float z_first = t.z[0] + float(row[1] + e[1].step_x * first - bias[1]) * dz1 +
                           float(row[2] + e[2].step_x * first - bias[2]) * dz2;
-    float* depth = buf.depth + (y - rect.y0) * kTileSize - rect.x0;
-    std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
+    float* depth = depth_plane + (y - rect.y0) * kTileSize - rect.x0;
+    std::uint32_t* ids = id_plane + (y - rect.y0) * kTileSize - rect.x0;
     for (int x = xa; x < xb; ++x) {
       const float z = z_first + dzdx * float(x - xa);
       const bool nearer = z < depth[x];
@@ -255,18 +274,39 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
   }
   }
   if (!won) return false;
-  // q_k = lambda_k / w_k = E_k / (2A w_k), from the unbiased edge values at
-  // the first pixel (x0, y0), moved back to the tile's first pixel. Planes
-  // are stored in the order of the vertices they interpolate from (see
-  // Corners::source_vertex).
-  for (int k = 0; k < 3; ++k) {
-    const double scale = t.inv_area2 * t.inv_w[k];
-    const double gx = double(e[k].step_x) * scale, gy = double(e[k].step_y) * scale;
-    const int j = t.source_vertex(k);
-    planes.c[j] = float(double(e[k].value - bias[k]) * scale - gx * (x0 - rect.x0) - gy * (y0 - rect.y0));
-    planes.gx[j] = float(gx);
-    planes.gy[j] = float(gy);
+  if (planes) bary_planes(t, e, bias, x0, y0, rect, *planes);
+  return true;
+}
+
+// Multisampling: sample s of pixel (i, j) is the centre of pixel (i, j) of
+// the triangle moved by minus the sample's offset, an exact integer move on
+// the 1/256 grid that keeps the fill rule (it depends only on the edges'
+// directions) and the depth plane. So each sample is the one-sample
+// rasterizer run on the moved triangle against the sample's own depth and
+// id planes. The barycentric planes stay those of the pixel centres
+// (shading once per pixel at the centre, extrapolated when it lies outside).
+bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect, const SamplePattern& pattern,
+                       SampleBuffers& samples, BaryPlanes& planes) {
+  bool won = false;
+  for (int s = 0; s < pattern.count; ++s) {
+    Corners moved = t;
+    const std::int32_t ox = subpixel_offset(pattern.offset[s].x), oy = subpixel_offset(pattern.offset[s].y);
+    ScreenVertex v[3];
+    for (int k = 0; k < 3; ++k) {
+      moved.x[k] -= ox, moved.y[k] -= oy;
+      v[k] = {moved.x[k], moved.y[k], 0, 0, 0};
+    }
+    moved.box = pixel_box(v[0], v[1], v[2], rect.x1, rect.y1);
+    won |= rasterize(moved, id, rect, samples.depth_plane(s), samples.id_plane(s), nullptr);
   }
+  if (!won) return false;
+  const std::int64_t px = std::int64_t(rect.x0) * kSubpixel + kSubpixel / 2;
+  const std::int64_t py = std::int64_t(rect.y0) * kSubpixel + kSubpixel / 2;
+  const Edge e[3] = {make_edge(t, 0, px, py), make_edge(t, 1, px, py), make_edge(t, 2, px, py)};
+  const std::int64_t bias[3] = {fill_rule_bias(t.x[1], t.y[1], t.x[2], t.y[2]),
+                                fill_rule_bias(t.x[2], t.y[2], t.x[0], t.y[0]),
+                                fill_rule_bias(t.x[0], t.y[0], t.x[1], t.y[1])};
+  bary_planes(t, e, bias, rect.x0, rect.y0, rect, planes);
   return true;
 }
 
@@ -274,8 +314,11 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
 
 void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, int tile, const TileRect& rect,
                    TileBuffers& buf) {
-  std::fill_n(buf.depth, kTileSize * kTileSize, 1.0f);
-  std::fill_n(buf.id, kTileSize * kTileSize, TileBuffers::kEmpty);
+  const SamplePattern* pattern = frame.samples > 1 ? standard_pattern(frame.samples) : nullptr;
+  if (pattern)
+    buf.samples.clear(pattern->count);
+  else
+    std::fill_n(buf.depth, kTileSize * kTileSize, 1.0f), std::fill_n(buf.id, kTileSize * kTileSize, TileBuffers::kEmpty);
   buf.entries.clear();
   for (const SetupChunk& chunk : chunks) {
     if (chunk.bins[tile].empty()) continue;
@@ -285,7 +328,9 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
       // Only a triangle that wins a pixel (for now) needs an entry.
       const auto id = static_cast<std::uint32_t>(buf.entries.size());
       BaryPlanes planes;
-      if (!rasterize(t, id, rect, buf, planes)) continue;
+      if (pattern ? !rasterize_samples(t, id, rect, *pattern, buf.samples, planes)
+                  : !rasterize(t, id, rect, buf.depth, buf.id, &planes))
+        continue;
       const ObjectFrame& o = frame.objects[t.object];
       const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
       const std::uint32_t material =

@@ -4,9 +4,11 @@
 //   then shading of the visible pixels.
 #include <valgus/render.h>
 
+#include "raster/msaa_resolve.h"
 #include "raster/outline_pass.h"
 #include "raster/pipeline.h"
 #include "raster/resolve.h"
+#include "raster/supersample.h"
 #include "raster/tile.h"
 
 #include <tbb/enumerable_thread_specific.h>
@@ -26,6 +28,7 @@ struct Renderer::Impl {
   tbb::enumerable_thread_specific<std::unique_ptr<TileBuffers>> tile_buffers;
   OutlinePass outlines;
   bool outlined = false;
+  Image supersampled;  // --ssaa: the frame at N x N times the pixels
 
   explicit Impl(RenderOptions o)
       : options(o), arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic) {}
@@ -37,11 +40,16 @@ struct Renderer::Impl {
       if (!buffers) buffers = std::make_unique<TileBuffers>();
       const TileRect rect = tile_rect(grid, tile);
       rasterize_tile(pipeline.frame, pipeline.chunks, tile, rect, *buffers);
-      resolve_tile(pipeline.frame, *buffers, rect, target);
+      if (pipeline.frame.samples > 1)
+        resolve_multisampled(pipeline.frame, *buffers, rect, target);
+      else
+        resolve_tile(pipeline.frame, *buffers, rect, target);
       if (outlined) outlines.store_depth(*buffers, rect);
     });
   }
 
+  template <typename Target>
+  void render_view(const Scene& scene, int width, int height, Target& target);
   template <typename Target>
   void render(const Scene& scene, Target& target, RenderStats* stats);
 };
@@ -49,17 +57,34 @@ struct Renderer::Impl {
 Renderer::Renderer(RenderOptions options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
+// The scene's camera on a width x height grid of pixels (the image's, or
+// supersampling's finer one: the same aspect, so the same projection).
 template <typename Target>
-void Renderer::Impl::render(const Scene& scene, Target& target, RenderStats* stats) {
-  if (target.width != scene.width || target.height != scene.height) target = Target(scene.width, scene.height);
-  const TileGrid grid = TileGrid::of(scene.width, scene.height);
+void Renderer::Impl::render_view(const Scene& scene, int width, int height, Target& target) {
+  if (target.width != width || target.height != height) target = Target(width, height);
+  const TileGrid grid = TileGrid::of(width, height);
+  View view = camera_view(scene, options.shadows);
+  view.width = width, view.height = height;
   arena.execute([&] {
-    pipeline.vertex_stage(scene, camera_view(scene, options.shadows));
+    pipeline.vertex_stage(scene, view);
+    pipeline.frame.samples = scene.msaa;
     pipeline.setup_stage(grid);
-    outlined = outlines.begin(scene);
+    outlined = outlines.begin(scene, width, height);
     raster_stage(grid, target);
   });
   if (outlined) outlines.draw(scene, pipeline.frame, target);
+}
+
+template <typename Target>
+void Renderer::Impl::render(const Scene& scene, Target& target, RenderStats* stats) {
+  if (scene.ssaa > 1) {
+    const int n = scene.ssaa;
+    render_view(scene, scene.width * n, scene.height * n, supersampled);
+    if (target.width != scene.width || target.height != scene.height) target = Target(scene.width, scene.height);
+    arena.execute([&] { downsample(supersampled, n, target); });
+  } else {
+    render_view(scene, scene.width, scene.height, target);
+  }
   if (stats) {
     *stats = {};
     stats->triangles_in = pipeline.frame.triangle_count;

@@ -88,6 +88,26 @@ class SrgbPixels {
   int first_[kTileSize], last_[kTileSize];  // span of shaded pixels per row
 };
 
+// The tile's colour buffer alone: what multisampling resolves from
+// (raster/msaa_resolve.cpp), background pixels left as they are.
+class TileColors {
+ public:
+  TileColors(TileBuffers& buf, const TileRect& rect) : color_(buf.color), rect_(rect) {}
+  void put(int x, int y, const glm::vec3& c) {
+    float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+    p[0] = c.x, p[1] = c.y, p[2] = c.z;
+  }
+  glm::vec3 get(int x, int y) const {
+    const float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+    return {p[0], p[1], p[2]};
+  }
+  void put_background(int, int) {}
+
+ private:
+  float* color_;
+  TileRect rect_;
+};
+
 // The unit normal of the triangle's plane on its visible side.
 glm::vec3 geometric_normal(const Frame& frame, const TileEntry& e) {
   const glm::vec3& p0 = frame.world_position[e.vertex[0]];
@@ -197,6 +217,11 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
 
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image) {
   FloatPixels out(image, frame.background);
+  resolve(frame, buffers, rect, out);
+}
+
+void shade_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect) {
+  TileColors out(buffers, rect);
   resolve(frame, buffers, rect, out);
 }
 

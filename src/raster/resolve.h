@@ -11,5 +11,8 @@ namespace valgus::raster {
 // SrgbImage as 8-bit sRGB codes.
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image);
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, SrgbImage& image);
+// Shades the pixels buffers.id names into buffers.color (linear RGB, tile
+// local), leaving the others as they are.
+void shade_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect);
 
 }  // namespace valgus::raster

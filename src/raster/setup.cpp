@@ -38,13 +38,15 @@ bool emit(const Frame& f, const TileGrid& grid, SetupChunk& chunk, const Triangl
   if (area2 == 0) return false;
   const bool back = area2 < 0;
   if (back && !src.double_sided) return false;
-  const PixelBox box = pixel_box(v0, v1, v2, f.width, f.height);
-  if (box.empty()) return false;  // covers no pixel centre
+  const bool multisample = f.samples > 1;
+  const PixelBox box = multisample ? sample_box(v0, v1, v2, f.width, f.height) : pixel_box(v0, v1, v2, f.width, f.height);
+  if (box.empty()) return false;  // covers no pixel centre (no sample)
   // A triangle less than 2 pixels across (most sub-pixel triangles) is
   // tested against its at most 2 x 2 pixel centres here, so that one covering none
   // never reaches a bin: cheaper than re-reading it in a tile's rasterizer.
+  // (Multisampled, the rasterizer tests its samples.)
   constexpr std::int32_t small = 2 * kSubpixel;
-  if (std::max({v0.x, v1.x, v2.x}) - std::min({v0.x, v1.x, v2.x}) < small &&
+  if (!multisample && std::max({v0.x, v1.x, v2.x}) - std::min({v0.x, v1.x, v2.x}) < small &&
       std::max({v0.y, v1.y, v2.y}) - std::min({v0.y, v1.y, v2.y}) < small &&
       !covers_any_centre(v0, back ? v2 : v1, back ? v1 : v2, box.min_x, box.min_y, box.max_x, box.max_y))
     return false;
@@ -141,7 +143,7 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
     if (!per_triangle_material) {
       std::uint32_t offset[kSetupBlock];
       std::int32_t min_x[kSetupBlock], min_y[kSetupBlock], max_x[kSetupBlock], max_y[kSetupBlock];
-      SetupBlock block{nullptr, 0, screen, frame.width, frame.height, !src.double_sided,
+      SetupBlock block{nullptr, 0, screen, frame.width, frame.height, !src.double_sided, frame.samples > 1,
                        offset, min_x, min_y, max_x, max_y, 0, 0};
       while (local < end) {
         block.triangles = mesh.triangles.data() + local;

@@ -22,6 +22,7 @@ struct SetupBlock {
   const ScreenVertex* screen;   // the object's vertices
   int width, height;
   bool cull_back;               // the object's material is not double-sided
+  bool multisample;             // boxes of pixels meeting the bounds (sample_box), no small-triangle test
   // Out: the offsets in the block of the triangles not culled, in order
   // (`kept` of them), and per offset its pixel box, min_x = kScalarPath
   // marking a triangle left to the scalar path. Each array holds count

@@ -98,14 +98,18 @@ void Setup(SetupBlock& b) {
     const MI back = hn::Lt(area, zero);
     MI keep = hn::And(decide, hn::Ne(area, zero));
     if (b.cull_back) keep = hn::AndNot(back, keep);
-    // pixel_box(): centres within the bounds, clamped to the image.
-    const VI bx0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_x, half), round_up)));
-    const VI by0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(hn::Sub(lo_y, half), round_up)));
-    const VI bx1 = hn::Min(last_x, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, half)));
-    const VI by1 = hn::Min(last_y, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_y, half)));
+    // pixel_box(): centres within the bounds, clamped to the image;
+    // multisampled, sample_box(): pixels meeting the bounds.
+    const VI start_shift = b.multisample ? zero : hn::Sub(round_up, half), end_shift = b.multisample ? zero : half;
+    const VI bx0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(lo_x, start_shift)));
+    const VI by0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(lo_y, start_shift)));
+    const VI bx1 = hn::Min(last_x, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, end_shift)));
+    const VI by1 = hn::Min(last_y, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_y, end_shift)));
     keep = hn::AndNot(hn::Or(hn::Gt(bx0, bx1), hn::Gt(by0, by1)), keep);
-    // Under 2 pixels across: at most 2 x 2 centres, tested here.
-    const MI small = hn::And(keep, hn::And(hn::Lt(span_x, small_limit), hn::Lt(span_y, small_limit)));
+    // Under 2 pixels across: at most 2 x 2 centres, tested here (multisampled,
+    // the rasterizer tests the samples).
+    const MI small = b.multisample ? hn::FirstN(di, 0)
+                                   : hn::And(keep, hn::And(hn::Lt(span_x, small_limit), hn::Lt(span_y, small_limit)));
     if (!hn::AllFalse(di, small)) {
       // Raster order: a back face swaps vertices 1 and 2.
       const VI rx1 = hn::IfThenElse(back, x2, x1), ry1 = hn::IfThenElse(back, y2, y1);

@@ -5,6 +5,7 @@
 // Shading after visibility gives the same image as shading every fragment
 // that passes an early depth test, without paying for overdraw.
 #include "raster/raster_triangle.h"
+#include "raster/sample_buffers.h"
 #include "raster/setup.h"
 #include "raster/shadowed_lighting.h"
 #include "shading/batch.h"
@@ -54,13 +55,14 @@ struct PhongPoints : shading::PointArrays<kTileSize * kTileSize>, ShadowInputs<k
 };
 
 struct TileBuffers {
-  static constexpr std::uint32_t kEmpty = ~0u;
+  static constexpr std::uint32_t kEmpty = SampleBuffers::kEmpty;
   float depth[kTileSize * kTileSize];
   std::uint32_t id[kTileSize * kTileSize];  // index into entries
   std::vector<TileEntry> entries;
   PhongPoints phong;
   std::uint32_t flat_entry[kTileSize * kTileSize];  // the entry each point of a flat batch lights
   float color[kTileSize * kTileSize * 3];  // shaded linear RGB, for 8-bit output
+  SampleBuffers samples;                   // multisampling only
 };
 
 // Resolves visibility of the tile from every chunk's bin, in chunk order.

@@ -33,10 +33,17 @@ int image_side(const json::Node& node) { return integer_from(node, 1, kMaxImageS
 int shadow_map_size(const json::Node& node) { return integer_from(node, kMinShadowMapSize, kMaxShadowMapSize); }
 
 void parse_image(const json::Node& node, Scene& scene) {
-  const json::Object obj(node, {"width", "height", "background"});
+  const json::Object obj(node, {"width", "height", "background", "msaa", "ssaa"});
   if (auto n = obj.get("width")) scene.width = image_side(*n);
   if (auto n = obj.get("height")) scene.height = image_side(*n);
   if (auto n = obj.get("background")) scene.background = scene_values::color(*n);
+  if (auto n = obj.get("msaa")) {
+    const std::int64_t samples = n->integer();
+    if (samples < 1 || samples > 16 || !is_msaa_count(static_cast<int>(samples)))
+      n->fail("must be 1, 2, 4, 8 or 16 samples, got " + std::to_string(samples));
+    scene.msaa = static_cast<int>(samples);
+  }
+  if (auto n = obj.get("ssaa")) scene.ssaa = integer_from(*n, 1, kMaxSupersampling);
 }
 
 }  // namespace

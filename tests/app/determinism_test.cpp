@@ -43,6 +43,24 @@ TEST_P(Determinism, SameBytesForOneAndTwoThreads) {
   }
 }
 
+// Multisampling: 4x the same bytes with 1 and 2 threads (the resolve runs
+// per tile, each tile's sum in a fixed order); --msaa 1 is the one-sample
+// path itself, so it gives the default render's bytes.
+TEST_P(Determinism, MultisampledSameBytesForOneAndTwoThreads) {
+  const fs::path dir = testing::temp_dir("determinism-msaa-" + GetParam());
+  const std::string scene = testing::shell_quote(testing::source_path("examples/" + GetParam() + ".json"));
+  const auto render = [&](const std::string& options, const std::string& name) {
+    const fs::path out = dir / (name + ".png");
+    const auto r = testing::run_valgus("render " + scene + " " + options + " -o " + out.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    return testing::read_bytes(out);
+  };
+  const std::string one = render("--threads 1 --msaa 4", "msaa4-t1"), two = render("--threads 2 --msaa 4", "msaa4-t2");
+  ASSERT_FALSE(one.empty());
+  EXPECT_TRUE(one == two) << GetParam() << ": 4x MSAA with 1 and 2 threads differ";
+  EXPECT_TRUE(render("--msaa 1", "msaa1") == render("", "default")) << GetParam() << ": --msaa 1 is not the default render";
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, Determinism, ::testing::ValuesIn(example_scenes()),
                          [](const auto& info) {
                            std::string name = info.param;

@@ -258,6 +258,13 @@ std::vector<BadInput> bad_inputs() {
                 {"scene.json: image.height: must be an integer from 1 to 16384, got 100000"}),
       bad_scene("WidthBeyondInt", scene(R"("image": {"width": 10000000000})"),
                 {"scene.json: image.width: must be an integer from 1 to 16384"}),
+      // Anti-aliasing: only the standard sample counts; N x N up to 16.
+      bad_scene("MsaaThree", scene(R"("image": {"msaa": 3})"),
+                {"scene.json: image.msaa: must be 1, 2, 4, 8 or 16 samples, got 3"}),
+      bad_scene("MsaaBeyondInt", scene(R"("image": {"msaa": 4294967300})"),
+                {"scene.json: image.msaa: must be 1, 2, 4, 8 or 16 samples, got 4294967300"}),
+      bad_scene("SsaaZero", scene(R"("image": {"ssaa": 0})"),
+                {"scene.json: image.ssaa: must be an integer from 1 to 16, got 0"}),
       // Zero-length direction vectors.
       bad_scene("DirectionalZeroDirection", with_light(R"({"type": "directional", "direction": [0, 0, 0]})"),
                 {"scene.json: lights[0].direction: zero-length direction vector"}),
@@ -515,7 +522,12 @@ INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderMisuse,
                                            Misuse{"ShadowMapSizeOverCap", "scene.json --shadow-map-size 8193",
                                                   "--shadow-map-size"},
                                            Misuse{"RayTracedFrames", "scene.json --renderer ray --frames 0:1",
-                                                  "--frames"}),
+                                                  "--frames"},
+                                           Misuse{"MsaaThree", "scene.json --msaa 3", "--msaa"},
+                                           Misuse{"MsaaZero", "scene.json --msaa 0", "--msaa"},
+                                           Misuse{"SsaaZero", "scene.json --ssaa 0", "--ssaa"},
+                                           Misuse{"SsaaOverCap", "scene.json --ssaa 17", "--ssaa"},
+                                           Misuse{"MsaaRayTraced", "scene.json --renderer ray --msaa 4", "--spp"}),
                          [](const auto& info) { return info.param.name; });
 
 TEST(AppRenderMisuseOutput, OutputFlagWithoutValue) {

@@ -45,8 +45,22 @@ bool any_centre_covered(const ScreenVertex& a, const ScreenVertex& b, const Scre
   return false;
 }
 
+// Multisampled, the box is every pixel whose square [i, i + 1) meets the
+// vertices' bounds [lo, hi], found here by testing each candidate pixel.
+PixelBox meeting_box(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
+  const auto range = [](std::int32_t lo, std::int32_t hi, int size, int& first, int& last) {
+    first = size, last = -1;
+    for (int i = 0; i < size; ++i)
+      if (std::int64_t(i) * kSubpixel <= hi && std::int64_t(i + 1) * kSubpixel > lo) first = std::min(first, i), last = i;
+  };
+  PixelBox box;
+  range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), kWidth, box.min_x, box.max_x);
+  range(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), kHeight, box.min_y, box.max_y);
+  return box;
+}
+
 std::vector<Expected> reference(const std::vector<glm::uvec3>& tris, const std::vector<ScreenVertex>& screen,
-                                bool cull_back, int* small_culled = nullptr) {
+                                bool cull_back, bool multisample, int* small_culled = nullptr) {
   std::vector<Expected> out;
   for (std::uint32_t i = 0; i < tris.size(); ++i) {
     const ScreenVertex &a = screen[tris[i].x], &b = screen[tris[i].y], &c = screen[tris[i].z];
@@ -63,9 +77,9 @@ std::vector<Expected> reference(const std::vector<glm::uvec3>& tris, const std::
     }
     const std::int64_t area = edge_function(a.x, a.y, b.x, b.y, c.x, c.y);
     if (area == 0 || (area < 0 && cull_back)) continue;
-    const PixelBox box = pixel_box(a, b, c, kWidth, kHeight);
+    const PixelBox box = multisample ? meeting_box(a, b, c) : pixel_box(a, b, c, kWidth, kHeight);
     if (box.empty()) continue;
-    const bool small = span_x < 2 * kSubpixel && span_y < 2 * kSubpixel;
+    const bool small = !multisample && span_x < 2 * kSubpixel && span_y < 2 * kSubpixel;
     if (small && !any_centre_covered(a, area < 0 ? c : b, area < 0 ? b : c, box)) {
       if (small_culled) ++*small_culled;
       continue;
@@ -102,15 +116,16 @@ void expect_kernel_matches(void (*kernel)(SetupBlock&)) {
   std::vector<glm::uvec3> tris;
   std::vector<ScreenVertex> screen;
   random_mesh(5, tris, screen);
+  for (bool multisample : {false, true})
   for (bool cull_back : {true, false}) {
     int small_culled = 0;
-    const std::vector<Expected> expected = reference(tris, screen, cull_back, &small_culled);
+    const std::vector<Expected> expected = reference(tris, screen, cull_back, multisample, &small_culled);
     std::vector<Expected> got;
     for (std::size_t first = 0; first < tris.size(); first += kSetupBlock) {
       std::vector<std::uint32_t> offset(kSetupBlock + 16);
       std::vector<std::int32_t> x0(kSetupBlock + 16), y0(kSetupBlock + 16), x1(kSetupBlock + 16), y1(kSetupBlock + 16);
       SetupBlock b{tris.data() + first, static_cast<int>(std::min<std::size_t>(kSetupBlock, tris.size() - first)),
-                   screen.data(), kWidth, kHeight, cull_back, offset.data(), x0.data(), y0.data(), x1.data(), y1.data(),
+                   screen.data(), kWidth, kHeight, cull_back, multisample, offset.data(), x0.data(), y0.data(), x1.data(), y1.data(),
                    0, 0};
       kernel(b);
       ASSERT_GT(b.processed, b.count - 16);
@@ -120,10 +135,10 @@ void expect_kernel_matches(void (*kernel)(SetupBlock&)) {
       }
       // The rest of the block is the caller's: decide it as the reference does.
       std::vector<glm::uvec3> rest(tris.begin() + first + b.processed, tris.begin() + first + b.count);
-      for (const Expected& e : reference(rest, screen, cull_back))
+      for (const Expected& e : reference(rest, screen, cull_back, multisample))
         got.push_back({static_cast<std::uint32_t>(first + b.processed + e.offset), e.scalar, e.box});
     }
-    ASSERT_EQ(got.size(), expected.size()) << "cull_back " << cull_back;
+    ASSERT_EQ(got.size(), expected.size()) << "cull_back " << cull_back << " multisample " << multisample;
     int scalar = 0, small_kept = 0;
     for (std::size_t i = 0; i < got.size(); ++i) {
       ASSERT_EQ(got[i].offset, expected[i].offset) << i;
@@ -140,7 +155,10 @@ void expect_kernel_matches(void (*kernel)(SetupBlock&)) {
     // The mesh exercises every path.
     EXPECT_GT(scalar, 100);
     EXPECT_GT(small_kept, 40);
-    EXPECT_GT(small_culled, 40);
+    if (multisample)
+      EXPECT_EQ(small_culled, 0);  // no centre test: the rasterizer tests the samples
+    else
+      EXPECT_GT(small_culled, 40);
     EXPECT_LT(expected.size(), tris.size() * 9 / 10);
   }
 }

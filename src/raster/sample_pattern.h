@@ -1,0 +1,47 @@
+#pragma once
+// Multisample positions (docs/design.md, "Multisampling"): the standard
+// patterns of Direct3D 10.1+ (D3D11_STANDARD_MULTISAMPLE_PATTERN), which
+// OpenGL implementations use too (llvmpipe's 4x is the same four points).
+// Given in 1/16 pixel from the pixel centre, x right, y down; every point
+// lies on the 1/16 grid, so it is exact on the rasterizer's 1/256 grid.
+#include "raster/raster_triangle.h"
+
+#include <array>
+#include <cstdint>
+
+namespace valgus::raster {
+
+inline constexpr int kMaxSamples = 16;
+
+struct SampleOffset {
+  std::int8_t x, y;  // 1/16 pixel from the centre
+};
+
+struct SamplePattern {
+  int count;
+  std::array<SampleOffset, kMaxSamples> offset;
+};
+
+// count 1, 2, 4, 8 or 16; anything else is not a standard pattern (nullptr).
+inline const SamplePattern* standard_pattern(int count) {
+  static constexpr SamplePattern one{1, {{{0, 0}}}};
+  static constexpr SamplePattern two{2, {{{4, 4}, {-4, -4}}}};
+  static constexpr SamplePattern four{4, {{{-2, -6}, {6, -2}, {-6, 2}, {2, 6}}}};
+  static constexpr SamplePattern eight{
+      8, {{{1, -3}, {-1, 3}, {5, 1}, {-3, -5}, {-5, 5}, {-7, -1}, {3, 7}, {7, -7}}}};
+  static constexpr SamplePattern sixteen{16, {{{1, 1}, {-1, -3}, {-3, 2}, {4, -1}, {-5, -2}, {2, 5}, {5, 3}, {3, -5},
+                                               {-2, 6}, {0, -7}, {-4, -6}, {-6, 4}, {-8, 0}, {7, -4}, {6, 7}, {-7, -8}}}};
+  switch (count) {
+    case 1: return &one;
+    case 2: return &two;
+    case 4: return &four;
+    case 8: return &eight;
+    case 16: return &sixteen;
+    default: return nullptr;
+  }
+}
+
+// A sample's offset from the pixel centre in the rasterizer's 1/256-pixel units.
+inline std::int32_t subpixel_offset(std::int8_t sixteenths) { return std::int32_t(sixteenths) * (kSubpixel / 16); }
+
+}  // namespace valgus::raster
