@@ -2,12 +2,13 @@
 // the reference valgus is measured against (issue 4, docs/performance.md).
 //
 //   gl_reference SCENE [-o out.png] [--width W] [--height H] [--repeat N]
-//                [--warmup K] [--stats-json]        (LP_NUM_THREADS=T sets llvmpipe's threads)
+//                [--warmup K] [--msaa N] [--stats-json]   (LP_NUM_THREADS=T sets llvmpipe's threads)
 //
 // The scene is read by valgus::load_scene itself, so meshes, normals,
 // materials, lights and camera are exactly what valgus renders. Timing: K
 // untimed frames (shader JIT, first-touch of buffers), then N frames each
-// glClear + every draw + glFinish into a GL_SRGB8_ALPHA8 target. The image
+// glClear + every draw (+ the multisample resolve blit with --msaa) + glFinish
+// into a GL_SRGB8_ALPHA8 target. The image
 // for --output is one more frame into an RGBA32F target, encoded with the
 // exact IEC 61966-2-1 curve by valgus::write_image (llvmpipe's own sRGB8
 // encoding is approximate, a code off for some values).
@@ -38,6 +39,7 @@ struct Options {
   int width = 0, height = 0;  // 0: the scene's own
   int repeat = 1;
   int warmup = 3;
+  int msaa = 1;  // samples per pixel; valgus's scene image.msaa is ignored here
   bool stats_json = false;
 };
 
@@ -87,10 +89,11 @@ void run(const Options& options) {
   bench::GlContext context;
   std::fprintf(stderr, "gl_reference: GL_RENDERER = %s\n", context.renderer().c_str());
   const bench::GlScene gl_scene(scene);
-  const bench::RenderTarget srgb_target(GL_SRGB8_ALPHA8, scene.width, scene.height);
+  const bench::RenderTarget srgb_target(GL_SRGB8_ALPHA8, scene.width, scene.height, options.msaa);
 
   for (int i = 0; i < options.warmup; ++i) {
     gl_scene.draw(srgb_target);
+    srgb_target.resolve();
     glFinish();
   }
   check_gl("while drawing");
@@ -99,13 +102,14 @@ void run(const Options& options) {
   for (int i = 0; i < options.repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     gl_scene.draw(srgb_target);
+    srgb_target.resolve();
     glFinish();
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   check_gl("while timing");
 
   if (!options.output.empty()) {
-    const bench::RenderTarget linear_target(GL_RGBA32F, scene.width, scene.height);
+    const bench::RenderTarget linear_target(GL_RGBA32F, scene.width, scene.height, options.msaa);
     gl_scene.draw(linear_target);
     const Image image = linear_target.read_linear();
     check_gl("while reading the float image back");
@@ -138,6 +142,8 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", options.repeat, "timed frames")->check(CLI::Range(1, 100000));
   app.add_option("--warmup", options.warmup, "untimed frames before timing")->check(CLI::Range(0, 1000));
   app.add_flag("--stats-json", options.stats_json, "print the timing as one JSON line");
+  app.add_option("--msaa", options.msaa, "multisampled targets with N samples, resolved by a blit (default 1)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -143,6 +143,21 @@ for scene in "${SCENES[@]}"; do
   done
 done
 
+# 4x multisampling on both sides (issue 11): valgus --msaa 4 against llvmpipe
+# drawing into 4-sample targets resolved by a blit, both timed with the resolve.
+msaa_table="| scene | threads | valgus 4x ms | llvmpipe 4x ms | ratio | PSNR dB | % off > 2/255 | valgus RSS MB | llvmpipe RSS MB |
+|---|---|---|---|---|---|---|---|---|"
+for scene in "${SCENES[@]}"; do
+  for threads in 2 1; do
+    echo "run.sh: $scene, 4x MSAA, $threads thread(s)" >&2
+    measure "$threads" "$ROOT/bench/scenes/$scene.json" "$scene-msaa4-t$threads" --msaa 4
+    row="| $scene | $threads | $(fmt "$v_ms" 2) | $(fmt "$l_ms" 2) | $(ratio "$l_ms" "$v_ms") |"
+    row+=" $(db "$psnr") | $(fmt "$off" 4) | $(fmt "$v_rss") | $(fmt "$l_rss") |"
+    msaa_table+=$'\n'"$row"
+    echo "$row"
+  done
+done
+
 # Speed-up from 1 to 2 threads (issue 4 asks >= 1.8 on the fill-bound scenes).
 threads_table="| scene | valgus 1 → 2 threads | llvmpipe 1 → 2 threads |
 |---|---|---|"
@@ -222,6 +237,13 @@ $(awk -v l="${load_before%% *}" 'BEGIN { if (l > 0.5) print "- **The machine was
 ## Scenes at 1920x1080
 
 $table
+
+## 4x MSAA at 1920x1080
+
+valgus \`--msaa 4\` against llvmpipe's 4-sample targets (the same standard positions), each
+frame timed with its resolve (goal: ratio >= 2, PSNR >= 40 dB).
+
+$msaa_table
 
 Speed-up from 1 to 2 threads (ms with 1 thread / ms with 2):
 

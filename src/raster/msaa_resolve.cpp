@@ -9,67 +9,86 @@
 namespace valgus::raster {
 namespace {
 
-// Turns the sample planes into fragment layers: per pixel, layer L names
-// the L-th distinct triangle among its samples (in sample order) and how
-// many samples it covers; the uncovered samples are counted apart. Leaves
-// the nearest sample's depth in buffers.depth (the outline pass tests lines
-// against it). Returns the largest number of triangles in one pixel.
+static_assert(kMaxSamples == 16, "MixedPixel holds 16 layers");
+
+// Layer 0 of every pixel into buffers.id: what sample 0 sees, or for a
+// pixel whose samples differ (mixed: at edges only), its first triangle;
+// the nearest sample's depth into buffers.depth (the outline pass tests
+// lines against it). Mixed pixels are listed with their distinct
+// triangles in sample order and their sample counts. Returns the largest
+// number of triangles in one pixel. Uniform pixels, nearly all of them, are
+// decided by whole-row comparisons of the planes (vectorised).
 int gather_layers(TileBuffers& buf, const TileRect& rect) {
   SampleBuffers& s = buf.samples;
-  int layers = 0;
+  const std::uint32_t* id0 = s.id_plane(0);
+  std::copy_n(id0, SampleBuffers::kPlane, buf.id);
+  std::copy_n(s.depth_plane(0), SampleBuffers::kPlane, buf.depth);
+  std::fill(s.mixed.begin(), s.mixed.end(), std::uint8_t(0));
+  std::uint8_t* __restrict mixed = s.mixed.data();
+  float* __restrict nearest = buf.depth;
+  for (int k = 1; k < s.count; ++k) {
+    const std::uint32_t* __restrict idk = s.id_plane(k);
+    const float* __restrict zk = s.depth_plane(k);
+    for (std::size_t p = 0; p < SampleBuffers::kPlane; ++p) {
+      mixed[p] |= static_cast<std::uint8_t>(idk[p] != id0[p]);
+      nearest[p] = zk[p] < nearest[p] ? zk[p] : nearest[p];
+    }
+  }
+  int layers = 1;
   for (int ly = 0; ly < rect.height(); ++ly)
     for (int lx = 0; lx < rect.width(); ++lx) {
       const std::size_t p = std::size_t(ly) * kTileSize + lx;
-      std::uint32_t ids[kMaxSamples];
-      std::uint8_t hits[kMaxSamples];
-      int distinct = 0, empty = 0;
-      float nearest = 1.0f;
+      if (!s.mixed[p]) continue;
+      MixedPixel& m = s.mixed_pixels.emplace_back();
+      m.pixel = static_cast<std::uint16_t>(p);
+      m.layers = 0, m.background = 0;
       for (int k = 0; k < s.count; ++k) {
-        nearest = std::min(nearest, s.depth_plane(k)[p]);
         const std::uint32_t id = s.id_plane(k)[p];
         if (id == SampleBuffers::kEmpty) {
-          ++empty;
+          ++m.background;
           continue;
         }
         int j = 0;
-        while (j < distinct && ids[j] != id) ++j;
-        if (j == distinct) ids[distinct] = id, hits[distinct++] = 0;
-        ++hits[j];
+        while (j < m.layers && m.id[j] != id) ++j;
+        if (j == m.layers) m.id[m.layers] = id, m.hits[m.layers++] = 0;
+        ++m.hits[j];
       }
-      for (int k = 0; k < s.count; ++k) {
-        s.id_plane(k)[p] = k < distinct ? ids[k] : SampleBuffers::kEmpty;
-        s.hits_plane(k)[p] = k < distinct ? hits[k] : 0;
-      }
-      s.background[p] = static_cast<std::uint8_t>(empty);
-      buf.depth[p] = nearest;
-      layers = std::max(layers, distinct);
+      buf.id[p] = m.id[0];  // a mixed pixel has at least one triangle
+      layers = std::max<int>(layers, m.layers);
     }
   return layers;
 }
 
-// Box filter in linear light: sum = (background samples / n) background +
-// sum over layers of (its samples / n) colour. A pixel wholly inside one
-// triangle is its colour exactly (weight 1, added to 0).
+// Box filter in linear light. A uniform pixel is its triangle's colour (or
+// the background) as it is; a mixed one (background samples / n)
+// background + the sum over its layers of (samples / n) colour, added in
+// layer order, so every run gives the same floats.
 void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
   SampleBuffers& s = buf.samples;
   const int layers = gather_layers(buf, rect);
   const float per_sample = 1.0f / float(s.count);
+  shade_tile(frame, buf, rect);
   for (int ly = 0; ly < rect.height(); ++ly)
     for (int lx = 0; lx < rect.width(); ++lx) {
       const std::size_t p = std::size_t(ly) * kTileSize + lx;
-      const float w = float(s.background[p]) * per_sample;
-      for (int c = 0; c < 3; ++c) s.sum[3 * p + c] = w * frame.background[c];
+      const bool empty = buf.id[p] == TileBuffers::kEmpty;
+      for (int c = 0; c < 3; ++c) s.sum[3 * p + c] = empty ? frame.background[c] : buf.color[3 * p + c];
     }
-  for (int layer = 0; layer < layers; ++layer) {
-    std::copy_n(s.id_plane(layer), SampleBuffers::kPlane, buf.id);
+  for (const MixedPixel& m : s.mixed_pixels) {
+    const float wb = float(m.background) * per_sample, w0 = float(m.hits[0]) * per_sample;
+    for (int c = 0; c < 3; ++c)
+      s.sum[3 * m.pixel + c] = wb * frame.background[c] + w0 * buf.color[3 * m.pixel + c];
+  }
+  for (int layer = 1; layer < layers; ++layer) {
+    std::fill_n(buf.id, SampleBuffers::kPlane, TileBuffers::kEmpty);
+    for (const MixedPixel& m : s.mixed_pixels)
+      if (layer < m.layers) buf.id[m.pixel] = m.id[layer];
     shade_tile(frame, buf, rect);
-    for (int ly = 0; ly < rect.height(); ++ly)
-      for (int lx = 0; lx < rect.width(); ++lx) {
-        const std::size_t p = std::size_t(ly) * kTileSize + lx;
-        if (buf.id[p] == TileBuffers::kEmpty) continue;
-        const float w = float(s.hits_plane(layer)[p]) * per_sample;
-        for (int c = 0; c < 3; ++c) s.sum[3 * p + c] += w * buf.color[3 * p + c];
-      }
+    for (const MixedPixel& m : s.mixed_pixels) {
+      if (layer >= m.layers) continue;
+      const float w = float(m.hits[layer]) * per_sample;
+      for (int c = 0; c < 3; ++c) s.sum[3 * m.pixel + c] += w * buf.color[3 * m.pixel + c];
+    }
   }
 }
 

@@ -12,27 +12,37 @@
 
 namespace valgus::raster {
 
+// A pixel whose samples see more than one thing (a triangle and the
+// background, or several triangles): its distinct triangles in sample
+// order and how many samples each covers.
+struct MixedPixel {
+  std::uint16_t pixel;       // tile-local index
+  std::uint8_t layers;       // distinct triangles
+  std::uint8_t background;   // samples no triangle covers
+  std::uint32_t id[16];      // the layers' triangles (kMaxSamples)
+  std::uint8_t hits[16];
+};
+
 struct SampleBuffers {
   static constexpr std::size_t kPlane = std::size_t(kTileSize) * kTileSize;
   static constexpr std::uint32_t kEmpty = ~0u;  // no triangle, as TileBuffers::kEmpty
   int count = 0;
   std::vector<float> depth;        // count planes
-  std::vector<std::uint32_t> id;   // count planes; after gathering, layer L's fragment per pixel
-  std::vector<std::uint8_t> hits;  // count planes after gathering: samples of layer L's fragment
-  std::vector<std::uint8_t> background;  // samples no triangle covers, per pixel
+  std::vector<std::uint32_t> id;   // count planes
+  std::vector<std::uint8_t> mixed;       // per pixel: its samples differ
+  std::vector<MixedPixel> mixed_pixels;  // the tile's mixed pixels, in pixel order
   std::vector<float> sum;          // resolved linear RGB, 3 per pixel
 
   void clear(int samples) {
     count = samples;
     depth.assign(kPlane * samples, 1.0f);
     id.assign(kPlane * samples, kEmpty);
-    hits.resize(kPlane * samples);
-    background.resize(kPlane);
+    mixed.resize(kPlane);
     sum.resize(3 * kPlane);
+    mixed_pixels.clear();
   }
   float* depth_plane(int s) { return depth.data() + kPlane * s; }
   std::uint32_t* id_plane(int s) { return id.data() + kPlane * s; }
-  std::uint8_t* hits_plane(int s) { return hits.data() + kPlane * s; }
 };
 
 }  // namespace valgus::raster
