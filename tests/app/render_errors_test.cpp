@@ -150,6 +150,29 @@ BadInput bad_scene(const std::string& name, const std::string& json, std::vector
   return {name, {{"scene.json", json}}, "scene.json", std::move(fragments)};
 }
 
+// tests/data/cli/square.gltf with TEXCOORD_0 (a second buffer, a data URI
+// holding the 4 UVs (0,1) (1,1) (1,0) (0,0) as float32) and a material "Tiles"
+// whose baseColorTexture reads `texcoord` from image `image` (its JSON).
+std::string textured_gltf(const std::string& image, int texcoord = 0, const std::string& top = "") {
+  std::string g = fixture("square.gltf");
+  g = replaced(g, R"("attributes": {"POSITION": 0}, "indices": 1})",
+               R"("attributes": {"POSITION": 0, "TEXCOORD_0": 2}, "indices": 1, "material": 0})");
+  g = replaced(g, R"("byteLength": 60}])",
+               R"("byteLength": 60}, {"byteLength": 32, "uri": "data:application/octet-stream;base64,)"
+               R"(AAAAAAAAgD8AAIA/AACAPwAAgD8AAAAAAAAAAAAAAAA="}])");
+  g = replaced(g, R"("byteLength": 12, "target": 34963})",
+               R"("byteLength": 12, "target": 34963}, {"buffer": 1, "byteLength": 32})");
+  g = replaced(g, R"("type": "SCALAR"})", R"("type": "SCALAR"}, {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"})");
+  return replaced(g, R"("asset": {"version": "2.0"},)",
+                  R"("asset": {"version": "2.0"},)" + top + R"( "images": [)" + image +
+                      R"(], "textures": [{"source": 0}], "materials": [{"name": "Tiles", "pbrMetallicRoughness": )"
+                      R"({"baseColorTexture": {"index": 0, "texCoord": )" + std::to_string(texcoord) + "}}}],");
+}
+
+// A valid 2 x 2 RGB PNG (red, green; blue, white) as a data URI.
+const std::string kPngUri =
+    R"({"uri": "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAIAAAD91JpzAAAAEklEQVR4nGP4z8DAAMIM/4EAAB/uBfsL2WiLAAAAAElFTkSuQmCC"})";
+
 BadInput bad_mesh(const std::string& name, const std::string& file, const std::string& bytes,
                   std::vector<std::string> fragments) {
   return {name, {{file, bytes}}, file, std::move(fragments)};
@@ -377,6 +400,30 @@ std::vector<BadInput> bad_inputs() {
        "s.gltf",
        {"s.gltf: bufferViews[1]"}},
       {"GltfMissingBuffer", {{"s.gltf", gltf}}, "s.gltf", {"s.gltf: buffers[0].uri: ", "no such file"}},
+      // Textures: one line naming the material and the image file.
+      {"GltfTextureFileMissing",
+       {{"t.gltf", textured_gltf(R"({"uri": "tiles.png"})")}, {"square.bin", bin}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\"", "baseColorTexture", "tiles.png: no such file"}},
+      {"GltfTextureFileCorrupt",
+       {{"t.gltf", textured_gltf(R"({"uri": "tiles.png"})")}, {"square.bin", bin},
+        {"tiles.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0", 18)}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\"", "tiles.png: corrupt PNG"}},
+      {"GltfTextureNotAnImage",
+       {{"t.gltf", textured_gltf(R"({"uri": "tiles.png"})")}, {"square.bin", bin}, {"tiles.png", "just text\n"}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\"", "tiles.png: not a PNG or JPEG image"}},
+      {"GltfTexcoordTheMeshLacks",
+       {{"t.gltf", textured_gltf(kPngUri, 1)}, {"square.bin", bin}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\": its baseColor texture reads TEXCOORD_1, which the mesh does not have"}},
+      {"GltfBasisuRequired",
+       {{"t.gltf", textured_gltf(kPngUri, 0, R"( "extensionsUsed": ["KHR_texture_basisu"], )"
+                                             R"("extensionsRequired": ["KHR_texture_basisu"],)")},
+        {"square.bin", bin}},
+       "t.gltf",
+       {"t.gltf: extensionsRequired[0]", "KHR_texture_basisu", "is not supported"}},
       bad_mesh("GlbBinChunkShorterThanBuffer", "s.glb", replaced(glb, R"("byteLength":60})", R"("byteLength":64})"),
                {"s.glb: buffers[0]: byteLength is 64"}),
   };

@@ -3,6 +3,8 @@
 // that pixel's exact sphere normal (ray through the pixel centre). The mesh
 // is fine enough (192 x 96 quads) that Phong shading's interpolated normal is
 // the sphere's to about 1e-4, far below the tolerance.
+#include "raster/sphere_scene.h"
+
 #include <valgus/render.h>
 #include <valgus/scene.h>
 
@@ -20,65 +22,10 @@
 namespace valgus {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-using dvec3 = glm::dvec3;
-
-Mesh uv_sphere(int slices, int stacks) {
-  Mesh m;
-  for (int j = 0; j <= stacks; ++j)
-    for (int i = 0; i <= slices; ++i) {
-      const double theta = kPi * j / stacks, phi = 2 * kPi * i / slices;
-      const glm::vec3 p(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)),
-                        float(-std::sin(theta) * std::sin(phi)));
-      m.positions.push_back(p);
-      m.normals.push_back(p);
-    }
-  const auto at = [&](int i, int j) { return std::uint32_t(j * (slices + 1) + i); };
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      m.triangles.emplace_back(at(i, j), at(i, j + 1), at(i + 1, j + 1));
-      m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i + 1, j));
-    }
-  return m;
-}
-
-constexpr int kSize = 96;
-const dvec3 kEye(0, 0, 3);
-const dvec3 kLightDirection = glm::normalize(dvec3(-1, -1, -1.5));  // travelling
-const dvec3 kLightColor(2.0, 1.5, 1.0);
-
-Scene sphere_scene(const Material& m, ShadingMode mode = ShadingMode::phong) {
-  Scene s;
-  s.width = s.height = kSize;
-  s.camera.eye = glm::vec3(kEye);
-  s.camera.fov_y_deg = 45;
-  s.camera.near = 1;
-  s.camera.far = 10;
-  Light l;
-  l.type = LightType::directional;
-  l.direction = glm::vec3(kLightDirection);
-  l.color = glm::vec3(kLightColor);
-  s.lights.push_back(l);
-  s.materials.push_back(m);
-  s.meshes.push_back(uv_sphere(192, 96));
-  Object o;
-  o.shading = mode;
-  s.objects.push_back(o);
-  return s;
-}
-
-// Where the ray through pixel (x, y)'s centre meets the unit sphere.
-std::optional<dvec3> sphere_hit(int x, int y) {
-  const double t = std::tan(45.0 / 2 * kPi / 180);
-  const dvec3 d = glm::normalize(dvec3((2 * (x + 0.5) / kSize - 1) * t, (1 - 2 * (y + 0.5) / kSize) * t, -1));
-  const double b = glm::dot(kEye, d), c = glm::dot(kEye, kEye) - 1, disc = b * b - c;
-  if (disc < 0) return std::nullopt;
-  return kEye + (-b - std::sqrt(disc)) * d;
-}
-
+using namespace testing;
 using Brdf = std::function<dvec3(const dvec3& n, const dvec3& l, const dvec3& v)>;
-
-double schlick(double f0, double c) { return f0 + (1 - f0) * std::pow(1 - c, 5); }
+constexpr int kSize = kSphereImage;
+const dvec3 kEye = kSphereEye, kLightDirection = kSphereLightDirection, kLightColor = kSphereLightColor;
 
 void expect_pixels(const Material& m, const Brdf& f) {
   const Image image = render(sphere_scene(m), {1});
@@ -118,16 +65,6 @@ TEST(MicrofacetSphere, CookTorrance1982) {
   });
 }
 
-double ggx_d(double nh, double a) {
-  const double t = nh * nh * (a * a - 1) + 1;
-  return a * a / (kPi * t * t);
-}
-
-double ggx_g2(double nl, double nv, double a) {
-  const auto lambda = [a](double c) { return 0.5 * (std::sqrt(1 + a * a * (1 - c * c) / (c * c)) - 1); };
-  return 1 / (1 + lambda(nl) + lambda(nv));
-}
-
 TEST(MicrofacetSphere, CookTorranceGgxConductor) {
   Material m;
   m.model = ReflectionModel::cook_torrance;
@@ -164,13 +101,7 @@ TEST(MicrofacetSphere, GltfPbr) {
     m.metallic = metallic;
     m.roughness = 0.45f;
     expect_pixels(m, [&](const dvec3& n, const dvec3& l, const dvec3& v) {
-      const dvec3 h = glm::normalize(l + v), base(0.9, 0.5, 0.2);
-      const double nh = glm::dot(n, h), nv = glm::dot(n, v), nl = glm::dot(n, l), vh = glm::dot(v, h);
-      const double a = 0.45 * 0.45;
-      const double spec = ggx_d(nh, a) * ggx_g2(nl, nv, a) / (4 * nl * nv);
-      const dvec3 metal = spec * (base + (1.0 - base) * std::pow(1 - vh, 5));
-      const dvec3 dielectric = glm::mix(base / kPi, dvec3(spec), schlick(0.04, vh));
-      return glm::mix(dielectric, metal, double(metallic));
+      return gltf_pbr_brdf(dvec3(0.9, 0.5, 0.2), metallic, 0.45, n, l, v);
     });
   }
 }
