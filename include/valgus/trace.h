@@ -29,6 +29,7 @@ struct TraceStats {
   std::uint64_t camera_rays = 0;
   std::uint64_t secondary_rays = 0;  // reflected and refracted
   std::uint64_t shadow_rays = 0;
+  int scene_builds = 0;  // 1 if this frame built the Embree scene, 0 if it reused the last one
 };
 
 // Keeps the Embree scene between frames and rebuilds it only when the

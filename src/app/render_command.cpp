@@ -185,19 +185,15 @@ double peak_rss_mb() {
 }
 
 // The rasterizer's shadows: Embree occlusion rays or the rasterizer's own
-// shadow maps (--shadow-method), built here once per scene and handed to the
-// Renderer through RenderOptions (raster/ never includes trace/). Shadow
-// maps follow the camera (a directional light's map is fitted to the view):
-// update() again after it moves.
+// shadow maps (--shadow-method), handed to the Renderer through
+// RenderOptions (raster/ never includes trace/). update() before each frame:
+// both rebuild only what the scene's changes need (a moving camera refits
+// the maps of directional lights only).
 struct RasterShadows {
   std::unique_ptr<trace::EmbreeVisibility> rays;
   std::unique_ptr<raster::ShadowMaps> maps;
   const shading::LightVisibility* get() const {
     return rays ? static_cast<const shading::LightVisibility*>(rays.get()) : maps.get();
-  }
-  void update(const Scene& scene) {
-    if (rays) rays->update(scene);
-    if (maps) maps->update(scene);
   }
 };
 
@@ -220,7 +216,6 @@ RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const L
   } else {
     shadows.rays = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
   }
-  shadows.update(scene);
   return shadows;
 }
 
@@ -237,37 +232,80 @@ std::vector<double> timed_frames(int repeat, Frame&& frame) {
   return ms;
 }
 
-template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const LoadOptions& options, const Scene& scene,
-                                  const std::string& output, Target& image,
-                                  RenderStats& stats, RenderTimeout& timeout) {
-  const RasterShadows shadows = raster_shadows(args, scene, options);
-  Renderer renderer({args.threads, shadows.get()});
-  const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
-  timeout.start_writing();
-  if constexpr (std::is_same_v<Target, Image>) {
-    display(args, image);
-    write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  } else {
-    write_image(output, image);
-  }
-  return ms;
-}
+// What builds are counted over a run (--stats-json): how often the Embree
+// scene was built and how many shadow maps were rendered.
+struct BuildCounts {
+  bool embree = false, maps = false;  // which of the two the run uses
+  int scene_builds = 0;
+  int shadow_maps = 0;
+};
 
-std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
-                                 TraceStats& stats, RenderTimeout& timeout) {
-  Image image;
-  std::vector<double> ms;
-  {
-    ProgressBar bar(!args.quiet);  // cleared before anything else is printed
-    RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
-    ms = timed_frames(args.repeat, [&] { tracer.render(scene, image, &stats); });
+// The renderer of a run, made once and used for every frame of --frames
+// (and the one still otherwise), so that what it builds from the scene (the
+// ray tracer's Embree scene, the rasterizer's shadows) is built once and
+// kept while only the camera moves. The progress bar spans all frames.
+class FrameRenderer {
+ public:
+  FrameRenderer(const RenderArgs& args, const LoadOptions& options, const Scene& scene, bool linear, int frames)
+      : args_(args), linear_(linear), frames_(frames), bar_(!args.quiet && args.renderer == "ray") {
+    if (args.renderer == "ray") {
+      std::function<void(double)> progress;
+      if (auto bar = bar_.callback())
+        progress = [this, bar](double fraction) { bar((frames_done_ + fraction) / frames_); };
+      tracer_ = std::make_unique<RayTracer>(
+          TraceOptions{args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, progress});
+      builds_.embree = true;
+    } else {
+      shadows_ = raster_shadows(args, scene, options);
+      builds_.embree = shadows_.rays != nullptr;
+      builds_.maps = shadows_.maps != nullptr;
+      renderer_ = std::make_unique<Renderer>(RenderOptions{args.threads, shadows_.get()});
+    }
   }
-  timeout.start_writing();
-  display(args, image);
-  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  return ms;
-}
+
+  // Renders `scene` --repeat times and writes the image to `output`; the times.
+  std::vector<double> render(const Scene& scene, const std::string& output, RenderTimeout& timeout) {
+    std::vector<double> ms;
+    if (tracer_) {
+      ms = timed_frames(args_.repeat, [&] {
+        tracer_->render(scene, image_, &rays_);
+        builds_.scene_builds += rays_.scene_builds;
+      });
+    } else {
+      if (shadows_.rays) builds_.scene_builds += shadows_.rays->update(scene) ? 1 : 0;
+      if (shadows_.maps) builds_.shadow_maps += shadows_.maps->update(scene);
+      ms = linear_ ? timed_frames(args_.repeat, [&] { renderer_->render(scene, image_, &stats_); })
+                   : timed_frames(args_.repeat, [&] { renderer_->render(scene, srgb_, &stats_); });
+    }
+    ++frames_done_;
+    timeout.start_writing();
+    if (tracer_ || linear_) {
+      display(args_, image_);
+      write_image(output, image_, {args_.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+    } else {
+      write_image(output, srgb_);
+    }
+    return ms;
+  }
+
+  const RenderStats& stats() const { return stats_; }
+  const TraceStats& rays() const { return rays_; }
+  const BuildCounts& builds() const { return builds_; }
+
+ private:
+  const RenderArgs& args_;
+  bool linear_;
+  int frames_, frames_done_ = 0;
+  ProgressBar bar_;  // cleared before anything else is printed
+  std::unique_ptr<RayTracer> tracer_;
+  RasterShadows shadows_;
+  std::unique_ptr<Renderer> renderer_;
+  Image image_;
+  SrgbImage srgb_;
+  RenderStats stats_;
+  TraceStats rays_;
+  BuildCounts builds_;
+};
 
 void run(const RenderArgs& args) {
   const std::string stem = std::filesystem::path(args.input).stem().string();
@@ -299,32 +337,27 @@ void run(const RenderArgs& args) {
   const bool ray = args.renderer == "ray";
   check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
-  RenderStats stats;
-  TraceStats rays;
-  std::vector<double> ms;
   if (ray && scene.camera.orthographic)
     throw Error(args.input + ": camera.projection: \"orthographic\" is for the rasterizer only (not --renderer ray)");
-  if (frames) {
-    // Each frame as a still: the same renderer, shadows, tone mapping and writer.
-    for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
-      if (ray) {
-        trace_frames(args, frame, path, rays, timeout);
-      } else if (linear) {
-        Image image;
-        render_frames(args, options, frame, path, image, stats, timeout);
-      } else {
-        SrgbImage image;
-        render_frames(args, options, frame, path, image, stats, timeout);
-      }
-    });
-  } else if (ray) {
-    ms = trace_frames(args, scene, output, rays, timeout);
-  } else if (linear) {
-    Image image;
-    ms = render_frames(args, options, scene, output, image, stats, timeout);
-  } else {
-    SrgbImage image;
-    ms = render_frames(args, options, scene, output, image, stats, timeout);
+  std::vector<double> ms;
+  RenderStats stats;
+  TraceStats rays;
+  BuildCounts builds;
+  {
+    FrameRenderer renderer(args, options, scene, linear, frames ? range.last - range.first + 1 : 1);
+    if (frames) {
+      // Each frame as a still, through the same renderer: its Embree scene
+      // and shadow maps are built for the first frame and kept.
+      for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
+        const std::vector<double> frame_ms = renderer.render(frame, path, timeout);
+        ms.insert(ms.end(), frame_ms.begin(), frame_ms.end());
+      });
+    } else {
+      ms = renderer.render(scene, output, timeout);
+    }
+    stats = renderer.stats();
+    rays = renderer.rays();
+    builds = renderer.builds();
   }
 
   if (to_stdout) {
@@ -369,6 +402,9 @@ void run(const RenderArgs& args) {
       line["secondary_rays"] = rays.secondary_rays;
       line["shadow_rays"] = rays.shadow_rays;
     }
+    // Over the whole run (all frames of --frames): what was built for it.
+    if (builds.embree) line["scene_builds"] = builds.scene_builds;
+    if (builds.maps) line["shadow_maps_rendered"] = builds.shadow_maps;
     std::printf("%s\n", line.dump().c_str());
   }
 }
@@ -401,7 +437,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--height", args->height, "image height, overrides the scene (default: the scene's; 600 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once (default 1)")->check(CLI::Range(1, 100000));
-  cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
+  cmd->add_flag("--stats-json", args->stats_json,
+                "print one JSON line of frame timings (with --frames: one time per frame, writing excluded)");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
   cmd->add_option("--timeout", args->timeout_s,
                   "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
@@ -415,7 +452,7 @@ void add_render_command(CLI::App& app) {
                 "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
   cmd->add_option("--frames", args->frames,
                   "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
-      ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
+      ->excludes("--repeat")->excludes("--timeout");
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
       ->check(CLI::IsMember({"raster", "ray"}));
   cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")

@@ -1,5 +1,6 @@
 #include "raster/shadow_maps.h"
 
+#include "geometry/geometry_key.h"
 #include "raster/pipeline.h"
 #include "raster/tile.h"
 #include "raster/transform.h"
@@ -45,6 +46,7 @@ struct ShadowMaps::Impl {
   Pipeline pipeline;
   tbb::enumerable_thread_specific<std::unique_ptr<TileBuffers>> tile_buffers;
   std::vector<LightMaps> lights;
+  GeometryKey key;  // what the maps were rendered from
 
   // The rasterizer's depth pass from a light: the same vertex stage,
   // setup, clipping, fill rule and depth interpolation as the camera's
@@ -100,32 +102,54 @@ ShadowMaps::ShadowMaps(bool all_shadows, int size, int threads)
     : impl_(std::make_unique<Impl>(all_shadows, size, threads)) {}
 ShadowMaps::~ShadowMaps() = default;
 
-void ShadowMaps::update(const Scene& scene) {
+int ShadowMaps::update(const Scene& scene) {
   Impl& m = *impl_;
-  m.lights.assign(scene.lights.size(), {});
+  // A map is rendered again only if the geometry or its projection changed:
+  // a moving camera refits a directional light's map (and re-renders it
+  // when the fit moved) but leaves spot and point maps as they are.
+  GeometryKey key = GeometryKey::of(scene);
+  const bool same_geometry = key == m.key;
+  m.key = std::move(key);
+  m.lights.resize(scene.lights.size());
   const Box bounds = world_bounds(scene);
-  if (bounds.empty()) return;  // nothing to cast a shadow
+  if (bounds.empty()) {  // nothing to cast a shadow
+    m.lights.assign(scene.lights.size(), {});
+    return 0;
+  }
   const Box visible = visible_bounds(scene, bounds);
+  int rendered = 0;
   for (std::size_t k = 0; k < scene.lights.size(); ++k) {
     const Light& light = scene.lights[k];
     LightMaps& maps = m.lights[k];
     maps.casts = m.all_shadows || light.shadows;
-    if (!maps.casts) continue;
+    if (!maps.casts) {
+      maps = {};
+      continue;
+    }
+    std::vector<LightProjection> projections;
     if (light.type == LightType::directional) {
-      maps.projections = {directional_projection(light.direction, visible, bounds, m.size)};
+      projections = {directional_projection(light.direction, visible, bounds, m.size)};
     } else if (maps_for(light) == 1) {
       const glm::vec3 up = std::abs(light.direction.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-      maps.projections = {perspective_projection(light.position, light.direction, up,
-                                                 std::tan(glm::radians(light.cutoff_deg)), bounds, m.size)};
+      projections = {perspective_projection(light.position, light.direction, up,
+                                            std::tan(glm::radians(light.cutoff_deg)), bounds, m.size)};
     } else {
       const auto cube = cube_projections(light.position, bounds, m.size);
-      maps.projections.assign(cube.begin(), cube.end());
+      projections.assign(cube.begin(), cube.end());
     }
+    const bool same_view =
+        projections.size() == maps.projections.size() &&
+        std::equal(projections.begin(), projections.end(), maps.projections.begin(),
+                   [](const LightProjection& a, const LightProjection& b) { return a.view_projection == b.view_projection; });
+    maps.projections = std::move(projections);
+    if (same_geometry && same_view) continue;
     maps.depth.resize(maps.projections.size());
     m.arena.execute([&] {
       for (std::size_t f = 0; f < maps.projections.size(); ++f) m.render_depth(scene, maps.projections[f], maps.depth[f]);
     });
+    rendered += static_cast<int>(maps.projections.size());
   }
+  return rendered;
 }
 
 const std::vector<LightProjection>& ShadowMaps::projections(std::size_t light) const {

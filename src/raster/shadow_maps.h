@@ -37,9 +37,12 @@ class ShadowMaps final : public shading::LightVisibility {
   ShadowMaps(bool all_shadows, int size, int threads);
   ~ShadowMaps() override;
 
-  // Renders the maps for `scene` seen by its camera (the directional fit
-  // depends on the view); call before each frame that uses them.
-  void update(const Scene& scene);
+  // Renders the maps for `scene` seen by its camera; call before each frame
+  // that uses them. Only maps whose geometry (geometry/geometry_key.h) or
+  // projection changed are rendered again: when only the camera moves,
+  // those of directional lights, whose fit follows the view. Returns how
+  // many maps it rendered.
+  int update(const Scene& scene);
   // The projections of light i's maps (none if it casts no shadow).
   const std::vector<LightProjection>& projections(std::size_t light) const;
 

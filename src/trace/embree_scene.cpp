@@ -78,24 +78,21 @@ void EmbreeScene::release() {
 }
 
 bool EmbreeScene::update(const Scene& scene) {
-  std::vector<Key> keys;
-  keys.reserve(scene.objects.size());
-  for (const Object& o : scene.objects) {
-    const Mesh& m = scene.meshes[o.mesh];
-    keys.push_back({m.positions.data(), m.positions.size(), m.triangles.data(), m.triangles.size(), o.model,
-                    o.material});
-  }
-  std::vector<std::uint8_t> sides;
-  for (const Material& m : scene.materials) sides.push_back(m.double_sided || m.transmission > 0);
-  if (sides.empty()) sides.push_back(0);  // the default material
-  if (scene_ && keys == keys_ && sides == key_sides_) {
-    for (std::size_t i = 0; i < objects_.size(); ++i) objects_[i].mesh = &scene.meshes[scene.objects[i].mesh];
-    for (std::size_t i = 0; i < objects_.size(); ++i) objects_[i].shading = scene.objects[i].shading;
+  GeometryKey key = GeometryKey::of(scene);
+  if (scene_ && key == key_) {
+    // The same arrays and transforms, though the Mesh structs holding them
+    // may have moved (a moved Scene, a grown mesh list); shading modes may
+    // have changed.
+    for (std::size_t i = 0; i < objects_.size(); ++i) {
+      objects_[i].mesh = &scene.meshes[scene.objects[i].mesh];
+      objects_[i].shading = scene.objects[i].shading;
+    }
     return false;
   }
-  keys_ = std::move(keys);
-  key_sides_ = sides;
-  shows_back_ = std::move(sides);
+  key_ = std::move(key);
+  shows_back_.clear();
+  for (std::uint8_t s : key_.sides) shows_back_.push_back(s != 0);
+  if (shows_back_.empty()) shows_back_.push_back(0);  // the default material
   build(scene);
   return true;
 }

@@ -7,6 +7,8 @@
 // Scene::objects. Back faces are culled as the rasterizer culls them, in an
 // Embree filter function, for every ray: what the camera cannot see from a
 // point, a shadow ray cannot hit either.
+#include "geometry/geometry_key.h"
+
 #include <valgus/scene.h>
 
 #include <embree3/rtcore.h>
@@ -41,8 +43,8 @@ class EmbreeScene {
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-  // Builds the Embree scene, unless `scene` has the same geometry as last time.
-  // Returns true if it rebuilt.
+  // Builds the Embree scene, unless `scene` has the same geometry as last
+  // time (geometry/geometry_key.h). Returns true if it built.
   bool update(const Scene& scene);
 
   const std::vector<TraceObject>& objects() const { return objects_; }
@@ -75,18 +77,7 @@ class EmbreeScene {
   std::vector<TraceObject> objects_;
   std::vector<std::uint8_t> shows_back_;
   float extent_ = 1;
-  // What the current Embree scene was built from.
-  struct Key {
-    const void* positions;
-    std::size_t vertices;
-    const void* triangles;
-    std::size_t triangle_count;
-    glm::mat4 model;
-    std::uint32_t material;
-    bool operator==(const Key&) const = default;
-  };
-  std::vector<Key> keys_;
-  std::vector<std::uint8_t> key_sides_;
+  GeometryKey key_;  // what the current Embree scene was built from
 };
 
 }  // namespace valgus::trace

@@ -24,10 +24,11 @@ EmbreeVisibility::EmbreeVisibility(bool all_shadows, int shadow_samples)
     : impl_(std::make_unique<Impl>(all_shadows, shadow_samples)) {}
 EmbreeVisibility::~EmbreeVisibility() = default;
 
-void EmbreeVisibility::update(const Scene& scene) {
-  impl_->scene.update(scene);
+bool EmbreeVisibility::update(const Scene& scene) {
+  const bool built = impl_->scene.update(scene);
   impl_->shadow = shadow_lights(scene.lights, impl_->all_shadows);
   for (std::uint64_t& r : impl_->rays) r = 0;
+  return built;
 }
 
 std::uint64_t EmbreeVisibility::rays() const {

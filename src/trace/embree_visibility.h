@@ -23,8 +23,8 @@ class EmbreeVisibility final : public shading::LightVisibility {
   ~EmbreeVisibility() override;
 
   // Builds the Embree scene for `scene` (again only if its geometry
-  // changed); call before each frame that uses it.
-  void update(const Scene& scene);
+  // changed); call before each frame that uses it. Returns true if it built.
+  bool update(const Scene& scene);
   // Shadow rays traced since the last update.
   std::uint64_t rays() const;
 

@@ -77,8 +77,9 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
   std::atomic_flag reporting = ATOMIC_FLAG_INIT;
   tbb::enumerable_thread_specific<RayCounts> counts;
   tbb::enumerable_thread_specific<std::unique_ptr<TileRays>> tile_rays_storage;
+  bool built = false;
   arena.execute([&] {
-    embree.update(scene);
+    built = embree.update(scene);
     const ShadowRays shadows(embree, lights, shadow, options.shadow_samples);
     const Whitted whitted(embree, materials, lights, shadows, scene.background, options.max_depth);
     tbb::parallel_for(0, tiles, [&](int tile) {
@@ -145,6 +146,7 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
       stats->secondary_rays += c.secondary;
       stats->shadow_rays += c.shadow;
     }
+    stats->scene_builds = built ? 1 : 0;
   }
 }
 

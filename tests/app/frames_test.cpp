@@ -68,6 +68,64 @@ TEST(RenderFrames, TheRayTracerRendersFramesAsItRendersStills) {
   EXPECT_NE(read_bytes(dir / "r0.png"), read_bytes(dir / "still.png"));
 }
 
+// A floor larger than the view under a directional light and a spot, both
+// casting shadows, a sphere over it; the camera holds still from frame 0 to
+// 1 and then slides 2 units along x (frames 2 and 3), its far plane (5)
+// inside the floor, so that the part of the floor in view (and with it the
+// directional light's fitted map) moves while the geometry and the spot's
+// cone do not.
+std::string shadow_scene(const std::string& camera) {
+  return std::string(R"({"image": {"width": 64, "height": 48}, "ambient": [0.2, 0.2, 0.2], "shading": "phong",
+    "lights": [{"type": "directional", "direction": [-1, -2, -1], "color": [0.4, 0.4, 0.4], "shadows": true},
+               {"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "cutoff": 40, "color": [0.4, 0.4, 0.4], "shadows": true}],
+    "materials": {"m": {"diffuse": [0.6, 0.6, 0.6], "specular": [0.3, 0.3, 0.3], "shininess": 20}},
+    "objects": [{"mesh": {"positions": [[-6, 0, -6], [6, 0, -6], [6, 0, 6], [-6, 0, 6]], "triangles": [[0, 2, 1], [0, 3, 2]]}, "material": "m"},
+                {"mesh": ")") + testing::source_path("examples/meshes/sphere.obj") +
+         R"(", "material": "m", "translate": [0, 1, 0], "scale": 0.5, "shading": "phong"}],
+    )" + camera + "}";
+}
+
+// What frames_test reads from a --stats-json line: the integer after "key":.
+long stat(const std::string& line, const std::string& key) {
+  const std::size_t at = line.find("\"" + key + "\":");
+  return at == std::string::npos ? -1 : std::stol(line.substr(at + key.size() + 3));
+}
+
+TEST(RenderFrames, WhatIsBuiltFromTheGeometryIsBuiltOnceForAllFrames) {
+  const fs::path dir = testing::temp_dir("frames-builds");
+  const std::string keys = R"("camera": {"far": 5},
+      "animation": {"camera_keys": [{"frame": 1, "eye": [0, 3, 3], "target": [0, 0, 0]},
+                                    {"frame": 3, "eye": [2, 3, 3], "target": [2, 0, 0]}]})";
+  testing::write_bytes(dir / "anim.json", shadow_scene(keys));
+  // Shadow maps: the spot's once; the directional light's at frame 0, not
+  // at frame 1 (the same view), again at frames 2 and 3 (the view moved).
+  auto r = run_render(dir, "anim.json --shadow-method map --stats-json --frames 0:3 -o 'm%d.png'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(stat(r.out, "frames"), 4) << r.out;
+  EXPECT_EQ(stat(r.out, "shadow_maps_rendered"), 1 + 3) << r.out;
+  EXPECT_EQ(stat(r.out, "scene_builds"), -1) << r.out;  // no Embree scene
+  // Embree shadow rays and the ray tracer: one Embree scene for all frames.
+  r = run_render(dir, "anim.json --stats-json --frames 0:3 -o 'e%d.png'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(stat(r.out, "scene_builds"), 1) << r.out;
+  r = run_render(dir, "anim.json --renderer ray --quiet --stats-json --frames 0:3 -o 'r%d.png'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(stat(r.out, "scene_builds"), 1) << r.out;
+  // What was kept is what a still would build: each frame equals the still
+  // of its camera (frame 3 with the spot's map from frame 0).
+  const std::pair<int, std::string> stills[] = {{1, R"([0, 3, 3], "target": [0, 0, 0])"},
+                                                {3, R"([2, 3, 3], "target": [2, 0, 0])"}};
+  for (const auto& [f, eye] : stills) {
+    testing::write_bytes(dir / "still.json", shadow_scene(R"("camera": {"far": 5, "eye": )" + eye + "}"));
+    for (const std::string& prefix : {"m", "e", "r"}) {
+      const std::string options = prefix == "m" ? "--shadow-method map" : prefix == "r" ? "--renderer ray --quiet" : "";
+      ASSERT_EQ(run_render(dir, "still.json " + options + " -o still.png").status, 0);
+      EXPECT_EQ(read_bytes(dir / (prefix + std::to_string(f) + ".png")), read_bytes(dir / "still.png")) << prefix << f;
+    }
+  }
+  EXPECT_NE(read_bytes(dir / "m1.png"), read_bytes(dir / "m3.png"));
+}
+
 TEST(RenderFrames, MisuseIsOneLineAndExitTwoBeforeAnyFile) {
   const fs::path dir = testing::temp_dir("frames-misuse");
   testing::write_bytes(dir / "s.json", scene(R"("camera": {"eye": [0, 0, 3]})"));
