@@ -163,6 +163,9 @@ struct Scene {
   glm::vec3 background{0, 0, 0};
   int msaa = 1;  // 1, 2, 4, 8 or 16 standard sample positions; shading once per pixel and triangle
   int ssaa = 1;  // N x N shaded samples per pixel, 1 ... kMaxSupersampling
+  // msaa: a pixel a triangle covers only partly is shaded at the mean of
+  // its covered samples (GLSL's centroid), not at the pixel centre.
+  bool centroid = false;
   Camera camera;
   CameraAnimation camera_animation;
   glm::vec3 ambient{0, 0, 0};  // A

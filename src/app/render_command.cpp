@@ -46,6 +46,7 @@ struct RenderArgs {
   int width = 0, height = 0;
   int threads = 0;
   int msaa = 0, ssaa = 0;  // 0: the scene's (image.msaa, image.ssaa)
+  bool centroid = false;   // or the scene's image.centroid
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
@@ -141,6 +142,7 @@ Scene load_input(const RenderArgs& args, const LoadOptions& options) {
   if (args.height) scene.height = args.height;
   if (args.msaa) scene.msaa = args.msaa;
   if (args.ssaa) scene.ssaa = args.ssaa;
+  if (args.centroid) scene.centroid = true;
   apply_camera_overrides(scene.camera, view);
   return scene;
 }
@@ -449,6 +451,9 @@ void add_render_command(CLI::App& app) {
                   "rasterizer multisampling: 1, 2, 4, 8 or 16 standard sample positions per pixel, shaded once per "
                   "pixel and triangle (default: the scene's image.msaa, else 1)")
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  cmd->add_flag("--centroid", args->centroid,
+                "with --msaa: shade a partly covered pixel at the mean of its covered samples (GLSL centroid), "
+                "not at the centre extrapolated");
   cmd->add_option("--ssaa", args->ssaa,
                   "rasterizer supersampling: N x N samples per pixel, each shaded, for reference renders "
                   "(default: the scene's image.ssaa, else 1)")

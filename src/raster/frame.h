@@ -52,6 +52,7 @@ struct Frame {
   std::uint64_t triangle_count = 0;
   bool stylised = false;  // some material has art or contours: stylise_tile runs
   int samples = 1;        // multisampling (raster/sample_pattern.h); 1: one sample at the pixel centre
+  bool centroid = false;  // multisampling: a partly covered pixel is shaded at its covered samples' mean
 
   // Vertex stage output, indexed by ObjectFrame::vertex_base + mesh index.
   // Each array exists only if some object's shading mode reads it (empty

@@ -50,13 +50,34 @@ int gather_layers(TileBuffers& buf, const TileRect& rect) {
         }
         int j = 0;
         while (j < m.layers && m.id[j] != id) ++j;
-        if (j == m.layers) m.id[m.layers] = id, m.hits[m.layers++] = 0;
+        if (j == m.layers) m.id[m.layers] = id, m.hits[m.layers] = 0, m.samples[m.layers++] = 0;
         ++m.hits[j];
+        m.samples[j] = static_cast<std::uint16_t>(m.samples[j] | (1u << k));
       }
       buf.id[p] = m.id[0];  // a mixed pixel has at least one triangle
       layers = std::max<int>(layers, m.layers);
     }
   return layers;
+}
+
+// The entry a mixed pixel's layer is shaded with: its triangle's, or with
+// centroid sampling and the pixel only partly covered, a copy whose
+// barycentric planes are moved so that the pixel centre evaluates at the
+// mean of the covered samples (inside the triangle, which is convex, and
+// inside the pixel). The planes are affine in window space, so the move is
+// exact: c += gx ox + gy oy.
+std::uint32_t shading_entry(const Frame& frame, TileBuffers& buf, const MixedPixel& m, int layer) {
+  const std::uint32_t id = m.id[layer];
+  if (!frame.centroid || m.hits[layer] == buf.samples.count) return id;
+  const SamplePattern& pattern = *standard_pattern(buf.samples.count);
+  int sx = 0, sy = 0;
+  for (int k = 0; k < pattern.count; ++k)
+    if (m.samples[layer] >> k & 1) sx += pattern.offset[k].x, sy += pattern.offset[k].y;
+  const float ox = float(sx) / (16.0f * m.hits[layer]), oy = float(sy) / (16.0f * m.hits[layer]);
+  TileEntry moved = buf.entries[id];
+  for (int k = 0; k < 3; ++k) moved.planes.c[k] += moved.planes.gx[k] * ox + moved.planes.gy[k] * oy;
+  buf.entries.push_back(moved);
+  return static_cast<std::uint32_t>(buf.entries.size() - 1);
 }
 
 // Box filter in linear light. A uniform pixel is its triangle's colour (or
@@ -67,6 +88,8 @@ void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
   SampleBuffers& s = buf.samples;
   const int layers = gather_layers(buf, rect);
   const float per_sample = 1.0f / float(s.count);
+  if (frame.centroid)
+    for (const MixedPixel& m : s.mixed_pixels) buf.id[m.pixel] = shading_entry(frame, buf, m, 0);
   shade_tile(frame, buf, rect);
   for (int ly = 0; ly < rect.height(); ++ly)
     for (int lx = 0; lx < rect.width(); ++lx) {
@@ -82,7 +105,7 @@ void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
   for (int layer = 1; layer < layers; ++layer) {
     std::fill_n(buf.id, SampleBuffers::kPlane, TileBuffers::kEmpty);
     for (const MixedPixel& m : s.mixed_pixels)
-      if (layer < m.layers) buf.id[m.pixel] = m.id[layer];
+      if (layer < m.layers) buf.id[m.pixel] = shading_entry(frame, buf, m, layer);
     shade_tile(frame, buf, rect);
     for (const MixedPixel& m : s.mixed_pixels) {
       if (layer >= m.layers) continue;

@@ -68,6 +68,7 @@ void Renderer::Impl::render_view(const Scene& scene, int width, int height, Targ
   arena.execute([&] {
     pipeline.vertex_stage(scene, view);
     pipeline.frame.samples = scene.msaa;
+    pipeline.frame.centroid = scene.centroid;
     pipeline.setup_stage(grid);
     outlined = outlines.begin(scene, width, height);
     raster_stage(grid, target);

@@ -21,6 +21,7 @@ struct MixedPixel {
   std::uint8_t background;   // samples no triangle covers
   std::uint32_t id[16];      // the layers' triangles (kMaxSamples)
   std::uint8_t hits[16];
+  std::uint16_t samples[16];  // which samples each layer covers (bit s: sample s)
 };
 
 struct SampleBuffers {

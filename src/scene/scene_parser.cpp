@@ -33,7 +33,7 @@ int image_side(const json::Node& node) { return integer_from(node, 1, kMaxImageS
 int shadow_map_size(const json::Node& node) { return integer_from(node, kMinShadowMapSize, kMaxShadowMapSize); }
 
 void parse_image(const json::Node& node, Scene& scene) {
-  const json::Object obj(node, {"width", "height", "background", "msaa", "ssaa"});
+  const json::Object obj(node, {"width", "height", "background", "msaa", "ssaa", "centroid"});
   if (auto n = obj.get("width")) scene.width = image_side(*n);
   if (auto n = obj.get("height")) scene.height = image_side(*n);
   if (auto n = obj.get("background")) scene.background = scene_values::color(*n);
@@ -44,6 +44,7 @@ void parse_image(const json::Node& node, Scene& scene) {
     scene.msaa = static_cast<int>(samples);
   }
   if (auto n = obj.get("ssaa")) scene.ssaa = integer_from(*n, 1, kMaxSupersampling);
+  if (auto n = obj.get("centroid")) scene.centroid = n->boolean();
 }
 
 }  // namespace

@@ -222,5 +222,62 @@ TEST(RasterMultisample, ResolvesInLinearLightBeforeEncoding) {
   }
 }
 
+// Shading once per pixel at the centre extrapolates; --centroid does not.
+// A Gouraud triangle lit by a light along its normal at vertex 0 only
+// (vertices 1 and 2 have normals at 90 degrees to the light): its colour is
+// lambda_0, the barycentric of vertex 0, linear on the screen (the triangle
+// faces the camera, so w is constant). A partly covered pixel is
+// (covered / 4) lambda_0(q) on black, with q the pixel centre (OpenGL's
+// default: lambda_0 < 0 where the centre lies beyond the edge opposite
+// vertex 0) or, with centroid sampling, the mean of the covered samples.
+TEST(RasterMultisample, CentreShadingExtrapolatesCentroidDoesNot) {
+  const std::vector<glm::dvec2> v = {snapped({12.16, 3.3}), snapped({3.05, 20.02}), snapped({21.39, 18.59})};
+  const auto lambda0 = [&](glm::dvec2 q) { return side(v[1], v[2], q) / side(v[1], v[2], v[0]); };
+  for (bool centroid : {false, true}) {
+    Scene s = pixel_scene(kSize);
+    s.msaa = 4;
+    s.centroid = centroid;
+    Material m;
+    m.diffuse = glm::vec3(1);
+    m.specular = glm::vec3(0);
+    s.materials = {m};
+    Light light;
+    light.direction = {0, 0, -1};  // travels towards -z: l = +z
+    s.lights = {light};
+    std::vector<glm::vec3> p;
+    for (const glm::dvec2& w : v) p.push_back(at_pixel(s, w.x, w.y));
+    add_triangles(s, p, {{0, 1, 2}}, 0, ShadingMode::gouraud);
+    s.meshes[0].normals = {{0, 0, 1}, {1, 0, 0}, {1, 0, 0}};
+    const Image image = render(s);
+    int extrapolated = 0, partial = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        glm::dvec2 sum(0);
+        int covered = 0;
+        for (const glm::dvec2& q : kPositions.at(4)) {
+          const glm::dvec2 at = glm::dvec2(x, y) + q;
+          bool in = true;
+          for (int k = 0; k < 3; ++k) {
+            const double e = side(v[(k + 1) % 3], v[(k + 2) % 3], at) * (side(v[1], v[2], v[0]) > 0 ? 1 : -1);
+            ASSERT_NE(e, 0.0);
+            in &= e > 0;
+          }
+          if (in) sum += at, ++covered;
+        }
+        const glm::dvec2 centre(x + 0.5, y + 0.5);
+        const glm::dvec2 q = centroid && covered > 0 && covered < 4 ? sum / double(covered) : centre;
+        const double expected = covered / 4.0 * lambda0(q);
+        EXPECT_NEAR(image.at(x, y).x, expected, 2e-5) << (centroid ? "centroid" : "centre") << " pixel " << x << "," << y;
+        partial += covered > 0 && covered < 4;
+        extrapolated += covered > 0 && lambda0(q) < -0.01;
+      }
+    EXPECT_GT(partial, 20);
+    if (centroid)
+      EXPECT_EQ(extrapolated, 0);
+    else
+      EXPECT_GT(extrapolated, 2);  // some covered pixels have their centre beyond the edge
+  }
+}
+
 }  // namespace
 }  // namespace valgus
