@@ -72,7 +72,7 @@ std::uint32_t shading_entry(const Frame& frame, TileBuffers& buf, const MixedPix
   const SamplePattern& pattern = *standard_pattern(buf.samples.count);
   int sx = 0, sy = 0;
   for (int k = 0; k < pattern.count; ++k)
-    if (m.samples[layer] >> k & 1) sx += pattern.offset[k].x, sy += pattern.offset[k].y;
+    if (m.samples[layer] >> k & 1) sx += window_offset(pattern, k).x, sy += window_offset(pattern, k).y;
   const float ox = float(sx) / (16.0f * m.hits[layer]), oy = float(sy) / (16.0f * m.hits[layer]);
   TileEntry moved = buf.entries[id];
   for (int k = 0; k < 3; ++k) moved.planes.c[k] += moved.planes.gx[k] * ox + moved.planes.gy[k] * oy;

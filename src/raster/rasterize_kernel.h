@@ -290,7 +290,8 @@ bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect,
   bool won = false;
   for (int s = 0; s < pattern.count; ++s) {
     Corners moved = t;
-    const std::int32_t ox = subpixel_offset(pattern.offset[s].x), oy = subpixel_offset(pattern.offset[s].y);
+    const WindowOffset w = window_offset(pattern, s);
+    const std::int32_t ox = subpixel_offset(w.x), oy = subpixel_offset(w.y);
     ScreenVertex v[3];
     for (int k = 0; k < 3; ++k) {
       moved.x[k] -= ox, moved.y[k] -= oy;

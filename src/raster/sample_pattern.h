@@ -1,9 +1,12 @@
 #pragma once
-// Multisample positions (docs/design.md, "Multisampling"): the standard
-// patterns of Direct3D 10.1+ (D3D11_STANDARD_MULTISAMPLE_PATTERN), which
-// OpenGL implementations use too (llvmpipe's 4x is the same four points).
-// Given in 1/16 pixel from the pixel centre, x right, y down; every point
-// lies on the 1/16 grid, so it is exact on the rasterizer's 1/256 grid.
+// Multisample positions (docs/design.md, "Multisampling and
+// supersampling"): the standard patterns of Direct3D 10.1+
+// (D3D11_STANDARD_MULTISAMPLE_PATTERN) as OpenGL reports and uses them
+// (glGetMultisamplefv(GL_SAMPLE_POSITION): llvmpipe's 4x are these four
+// points), that is measured in OpenGL's window coordinates, y up. The table
+// is in 1/16 pixel from the pixel centre, x right, y up; window_offset()
+// turns y over for the rasterizer's window coordinates (row 0 at the top).
+// Every point lies on the 1/16 grid, so it is exact on the 1/256 grid.
 #include "raster/raster_triangle.h"
 
 #include <array>
@@ -41,7 +44,14 @@ inline const SamplePattern* standard_pattern(int count) {
   }
 }
 
-// A sample's offset from the pixel centre in the rasterizer's 1/256-pixel units.
-inline std::int32_t subpixel_offset(std::int8_t sixteenths) { return std::int32_t(sixteenths) * (kSubpixel / 16); }
+// Sample s's offset from the pixel centre in window coordinates (x right,
+// y down), in 1/16 pixel.
+struct WindowOffset {
+  int x, y;
+};
+inline WindowOffset window_offset(const SamplePattern& p, int s) { return {p.offset[s].x, -p.offset[s].y}; }
+
+// 1/16 pixel in the rasterizer's 1/256-pixel units.
+inline std::int32_t subpixel_offset(int sixteenths) { return std::int32_t(sixteenths) * (kSubpixel / 16); }
 
 }  // namespace valgus::raster

@@ -99,8 +99,8 @@ void Setup(SetupBlock& b) {
     MI keep = hn::And(decide, hn::Ne(area, zero));
     if (b.cull_back) keep = hn::AndNot(back, keep);
     // pixel_box(): centres within the bounds, clamped to the image;
-    // multisampled, sample_box(): pixels meeting the bounds.
-    const VI start_shift = b.multisample ? zero : hn::Sub(round_up, half), end_shift = b.multisample ? zero : half;
+    // multisampled, sample_box(): pixels whose closed squares meet the bounds.
+    const VI start_shift = b.multisample ? minus_one : hn::Sub(round_up, half), end_shift = b.multisample ? zero : half;
     const VI bx0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(lo_x, start_shift)));
     const VI by0 = hn::Max(zero, hn::ShiftRight<kSubpixelBits>(hn::Add(lo_y, start_shift)));
     const VI bx1 = hn::Min(last_x, hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, end_shift)));

@@ -50,15 +50,16 @@ inline PixelBox pixel_box(const ScreenVertex& a, const ScreenVertex& b, const Sc
           std::min(width - 1, (max_x - half) >> bits), std::min(height - 1, (max_y - half) >> bits)};
 }
 
-// Multisampling: every pixel whose square [i, i + 1) x [j, j + 1) meets the
-// vertices' bounds, inside the image, a superset of the pixels with a sample
-// position inside the triangle (every standard sample lies in its pixel's
-// square). Setup bins by it; each sample's own box is pixel_box of the
-// triangle moved by minus the sample's offset.
+// Multisampling: every pixel whose closed square [i, i + 1] x [j, j + 1]
+// meets the vertices' bounds, inside the image, a superset of the pixels
+// with a sample position inside the triangle (every standard sample lies in
+// its pixel's closed square; 16x has samples on its left and bottom sides).
+// Setup bins by it; each sample's own box is pixel_box of the triangle
+// moved by minus the sample's offset.
 inline PixelBox sample_box(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, int width,
                            int height) {
   constexpr int bits = kSubpixelBits;
-  return {std::max(0, std::min({a.x, b.x, c.x}) >> bits), std::max(0, std::min({a.y, b.y, c.y}) >> bits),
+  return {std::max(0, (std::min({a.x, b.x, c.x}) - 1) >> bits), std::max(0, (std::min({a.y, b.y, c.y}) - 1) >> bits),
           std::min(width - 1, std::max({a.x, b.x, c.x}) >> bits), std::min(height - 1, std::max({a.y, b.y, c.y}) >> bits)};
 }
 

@@ -45,13 +45,13 @@ bool any_centre_covered(const ScreenVertex& a, const ScreenVertex& b, const Scre
   return false;
 }
 
-// Multisampled, the box is every pixel whose square [i, i + 1) meets the
-// vertices' bounds [lo, hi], found here by testing each candidate pixel.
+// Multisampled, the box is every pixel whose closed square [i, i + 1] meets
+// the vertices' bounds [lo, hi], found here by testing each candidate pixel.
 PixelBox meeting_box(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
   const auto range = [](std::int32_t lo, std::int32_t hi, int size, int& first, int& last) {
     first = size, last = -1;
     for (int i = 0; i < size; ++i)
-      if (std::int64_t(i) * kSubpixel <= hi && std::int64_t(i + 1) * kSubpixel > lo) first = std::min(first, i), last = i;
+      if (std::int64_t(i) * kSubpixel <= hi && std::int64_t(i + 1) * kSubpixel >= lo) first = std::min(first, i), last = i;
   };
   PixelBox box;
   range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), kWidth, box.min_x, box.max_x);
