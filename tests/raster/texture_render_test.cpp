@@ -64,6 +64,23 @@ TEST(TextureRender, NearestMagnificationByEight) {
     for (int x = 0; x < 32; ++x) ASSERT_EQ(image.at(x, y).x, float(1 + x / 8 + 4 * (y / 8))) << x << "," << y;
 }
 
+// The same with 4x multisampling and with 2 x 2 supersampling. MSAA: the
+// quad's diagonal splits the samples of the pixels it crosses between its
+// two triangles; each is shaded once at the pixel centre, on the same UV
+// plane, so both give the pixel's texel and the weights k/4 + (4 - k)/4 add
+// back to it exactly. SSAA: the 4 fine pixels of a pixel lie in its texel
+// (texel edges fall on every 8th pixel edge).
+TEST(TextureRender, NearestMagnificationMultisampledAndSupersampled) {
+  for (const auto& [msaa, ssaa] : {std::pair{4, 1}, std::pair{1, 2}}) {
+    Scene s = textured_quad(32, numbered(4, 4, kNearest));
+    s.msaa = msaa, s.ssaa = ssaa;
+    const Image image = render(s, {1});
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x)
+        ASSERT_EQ(image.at(x, y).x, float(1 + x / 8 + 4 * (y / 8))) << msaa << "x, " << ssaa << "^2: " << x << "," << y;
+  }
+}
+
 // KHR_texture_transform with offset (0.25, 0.5), rotation pi/2, scale 2:
 // uv' = offset + R S uv with R (u, v) = (cos r u + sin r v, -sin r u + cos r v),
 // so uv' = (0.25 + 2 v, 0.5 - 2 u), then REPEAT and NEAREST on the 4 x 4
