@@ -29,4 +29,13 @@ inline glm::vec3 cook_torrance(const MicrofacetTerms& t, const glm::vec3& n, con
   return t.rho_d + t.k_s * rho_s;
 }
 
+// At roughness 0 rho_s is a delta at h = n (D G / (4 (n.l)(n.v)) integrates
+// to 1 over the light's directions as alpha -> 0): the mirror direction,
+// weighted k_s F(n.v) with the material's own Fresnel (Schlick's F0, an
+// exact dielectric or conductor). rho_d stays in cook_torrance().
+inline glm::vec3 cook_torrance_mirror(const MicrofacetTerms& t, float n_dot_v) {
+  return t.k_s * fresnel(t.fresnel, n_dot_v);
+}
+
 }  // namespace valgus::shading
+

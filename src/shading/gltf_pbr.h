@@ -58,4 +58,17 @@ inline glm::vec3 gltf_pbr(const MicrofacetTerms& t, const glm::vec3& n, const gl
   return glm::mix(dielectric, metal, t.metallic);
 }
 
+// At roughness 0 (alpha = 0) specular_brdf is a delta at h = n, which no
+// light of no size meets (ggx_d is 0 there) but a ray tracer can follow: the
+// mirror direction, where v.h = n.v, seen with weight
+//   mix(fresnel_mix(0.04, 0, 1), conductor_fresnel(baseColor, 1), metallic)
+// (the composition above with specular_brdf's integral, 1 as alpha -> 0
+// with G -> 1, in its place and without the diffuse base, which stays in
+// gltf_pbr()). A metal (metallic 1) reflects baseColor at normal incidence.
+inline glm::vec3 gltf_pbr_mirror(const MicrofacetTerms& t, float n_dot_v) {
+  const glm::vec3 metal = conductor_fresnel(t.base_color, 1.0f, n_dot_v);
+  const glm::vec3 dielectric = fresnel_mix(kGltfDielectricF0, glm::vec3(0.0f), glm::vec3(1.0f), n_dot_v);
+  return glm::mix(dielectric, metal, t.metallic);
+}
+
 }  // namespace valgus::shading

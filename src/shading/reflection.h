@@ -67,6 +67,19 @@ inline float specular_term(const glm::vec3& n, const glm::vec3& l, const glm::ve
   return std::pow(std::max(cos_spec, 0.0f), shininess);
 }
 
+// The perfect mirror reflection a reflection model holds, beside what
+// illuminate() sums from the lights: the weight of the radiance arriving
+// from the mirror direction of v (n, v unit). Only the modern microfacet
+// models at roughness 0 have one (cook_torrance_mirror, gltf_pbr_mirror);
+// the 1982 form's slope is > 0 and the empirical models have none.
+inline glm::vec3 mirror_weight(ReflectionModel model, const MicrofacetTerms& t, const glm::vec3& n,
+                               const glm::vec3& v) {
+  if ((model != ReflectionModel::cook_torrance && model != ReflectionModel::gltf_pbr) || t.alpha > 0.0f)
+    return glm::vec3(0.0f);
+  const float n_dot_v = std::clamp(glm::dot(n, v), 0.0f, 1.0f);
+  return model == ReflectionModel::gltf_pbr ? gltf_pbr_mirror(t, n_dot_v) : cook_torrance_mirror(t, n_dot_v);
+}
+
 // p: the point, n: unit normal, v: unit vector towards the eye.
 // visibility(i, incidence) -> float: the fraction in [0, 1] of light i that
 // reaches p (shadows; 1 when nothing is in the way). It is asked only about

@@ -47,10 +47,12 @@ glm::vec3 Whitted::shade(const SurfacePoint& s, const glm::vec3& dir, int depth,
     next.stream = next.stream * 3 + stream;
     return k * radiance(offset_origin(s.p, s.ng, out, scene_.extent()), out, 0.0f, inf, depth + 1, w, next, counts);
   };
-  const bool mirror = m.mirror != glm::vec3(0);
-  if (!mirror && m.transmission <= 0) return I;
+  // k_r: the material's "mirror" and, for a microfacet model at roughness
+  // 0, its specular lobe become a delta (shading::mirror_weight).
+  const glm::vec3 k_r = m.mirror + shading::mirror_weight(m.model, m.terms.microfacet, s.n, -d);
+  if (k_r == glm::vec3(0) && m.transmission <= 0) return I;
   const glm::vec3 reflected = shading::mirror_direction(d, s.n);
-  if (m.transmission <= 0) return I + trace(reflected, m.mirror, 1);
+  if (m.transmission <= 0) return I + trace(reflected, k_r, 1);
 
   // The medium outside is air (index 1): entering through a front face,
   // eta = 1 / ior; leaving through a back face, eta = ior.
@@ -58,7 +60,7 @@ glm::vec3 Whitted::shade(const SurfacePoint& s, const glm::vec3& dir, int depth,
   const float cos_i = std::clamp(-glm::dot(d, s.n), 0.0f, 1.0f);
   const float cos_t = shading::transmitted_cos(cos_i, eta);
   const float R = shading::fresnel_dielectric(cos_i, eta);
-  glm::vec3 specular = trace(reflected, m.mirror + m.transmission * R, 1);
+  glm::vec3 specular = trace(reflected, k_r + m.transmission * R, 1);
   if (cos_t >= 0)  // else total internal reflection: R = 1
     specular += trace(shading::refracted_direction(d, s.n, eta, cos_i, cos_t), glm::vec3(m.transmission * (1.0f - R)), 2);
   return I + specular;
