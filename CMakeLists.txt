@@ -71,11 +71,11 @@ add_custom_command(OUTPUT ${VALGUS_EMBEDDED_DATA}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   DEPENDS ${VALGUS_DATA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   COMMENT "Compiling data/ into the library")
-# Compiled once into libvalgus.a and, with VALGUS_SHARED, also libvalgus.so
-# (docs/design.md, "Installing"). The objects are position-independent, as
-# the Python module (a shared object that links them) needs, so the shared
-# library costs no second compile.
-option(VALGUS_SHARED "Also build the shared libvalgus.so" OFF)
+# Compiled once into libvalgus.a and (VALGUS_SHARED, on by default) also
+# libvalgus.so (docs/design.md, "Installing"). The objects are
+# position-independent, as the Python module (a shared object that links
+# them) needs, so the shared library costs one link, no second compile.
+option(VALGUS_SHARED "Also build the shared libvalgus.so" ON)
 add_library(valgus_objects OBJECT ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
 set_target_properties(valgus_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(valgus STATIC $<TARGET_OBJECTS:valgus_objects>)

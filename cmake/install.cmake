@@ -1,5 +1,5 @@
-# `cmake --install` (and `make install PREFIX=...`): the valgus command,
-# libvalgus.a and libvalgus.so, the public headers, a CMake package
+# `cmake --install` (and `make install PREFIX=...`): the valgus command and
+# its man page, libvalgus.a and libvalgus.so, the public headers, a CMake package
 # (find_package(valgus CONFIG): valgus::valgus is the shared library when
 # built with VALGUS_SHARED, else the static one; valgus::valgus_static always) and a pkg-config file. `make package`
 # turns the same tree into a Debian package with CPack.
@@ -20,6 +20,16 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/valgusConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/valgusConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/valgusConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/valgus)
+# The man page: docs/valgus.1.in with every subcommand's --help
+# (cmake/man_page.cmake), rebuilt whenever the command is.
+set(VALGUS_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/valgus.1)
+add_custom_command(OUTPUT ${VALGUS_MAN_PAGE}
+  COMMAND ${CMAKE_COMMAND} -DVALGUS=$<TARGET_FILE:valgus_cli> -DIN=${CMAKE_CURRENT_SOURCE_DIR}/docs/valgus.1.in
+          -DOUT=${VALGUS_MAN_PAGE} -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
+  DEPENDS valgus_cli ${CMAKE_CURRENT_SOURCE_DIR}/docs/valgus.1.in ${CMAKE_CURRENT_SOURCE_DIR}/cmake/man_page.cmake
+  COMMENT "Writing the man page valgus.1")
+add_custom_target(valgus_man ALL DEPENDS ${VALGUS_MAN_PAGE})
+install(FILES ${VALGUS_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 configure_file(cmake/valgus.pc.in ${CMAKE_CURRENT_BINARY_DIR}/valgus.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/valgus.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

@@ -17,6 +17,8 @@ packages=(
   clang-14 libfuzzer-14-dev libclang-rt-14-dev
   # make package (CPack's DEB generator runs dpkg-shlibdeps)
   dpkg-dev
+  # the install test formats the installed man page with man -l
+  man-db
 )
 if [[ "${1:-}" == "--package-check" ]]; then
   # scripts/check-package.sh: a clean Debian 12 root to install the .deb in.

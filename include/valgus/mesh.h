@@ -63,7 +63,11 @@ void compute_vertex_normals(Mesh& mesh, NormalWeighting weighting);
 // extended alike, triangles remapped), so edges sharper than the crease
 // angle stay hard. 180 gives compute_vertex_normals' smooth normals, 0 flat
 // faces. Degenerate faces add nothing; their corners take the smooth normal.
-void compute_crease_normals(Mesh& mesh, NormalWeighting weighting, double crease_deg);
+// `smoothing_groups` (one per triangle, OBJ `s`), when given, replace the
+// angle: a corner sums the faces of its own group around its position, and a
+// face of group 0 keeps its face normal.
+void compute_crease_normals(Mesh& mesh, NormalWeighting weighting, double crease_deg,
+                            const std::vector<std::uint32_t>& smoothing_groups = {});
 
 // Fills mesh.tangents from the normals and the UV set `texcoord` (0 or 1) by
 // MikkTSpace's rules (src/geometry/vertex_tangents.cpp): per-face tangents

@@ -117,7 +117,7 @@ void add_convert(CLI::App& color) {
       "convert", "convert colours between spaces (" + names +
                      "; names ignore case); xyz is D65-relative with white Y = 100");
   cmd->add_option("--from", args->input.from,
-                  "space of numeric input (required for numbers; colour text such as #ff8040, "
+                  "space of numeric input (no default: required for numbers; colour text such as #ff8040, "
                   "rebeccapurple or rgb(255, 128, 64) is sRGB)");
   cmd->add_option("--to", args->to, "space(s) of the output, comma-separated or repeated; 'hex' gives #rrggbb")
       ->required()
@@ -253,7 +253,7 @@ void add_spectrum(CLI::App& color) {
   cmd->add_option("--illuminant", args->illuminant, std::string(kIlluminantForms) + " (default D65)")
       ->excludes(emissive);
   cmd->add_option("--observer", args->observer, "1931 (2°, default) or 1964 (10°)");
-  cmd->add_option("--k", args->k, "luminous efficacy for --emissive (683 lm/W; the lecture uses 680)")
+  cmd->add_option("--k", args->k, "luminous efficacy for --emissive (default 683 lm/W; the lecture uses 680)")
       ->needs(emissive)
       ->check(CLI::PositiveNumber);
   cmd->add_option("--gamut", args->gamut, "how sRGB gets into gamut: desaturate, clip or none")

@@ -105,7 +105,7 @@ void add_diagram_command(CLI::App& color) {
   cmd->add_option("-o,--output", args->output, "image to write (.png, .ppm or .exr)")->required();
   cmd->add_option("--gamut", args->gamuts, "comma-separated gamuts to outline (" + names + "; default srgb; none)")
       ->delimiter(',');
-  cmd->add_option("--points", args->points, "CSV of points to plot: x,y[,label] per line");
+  cmd->add_option("--points", args->points, "CSV of points to plot: x,y[,label] per line (default: none)");
   cmd->add_option("--observer", args->observer, "1931 (2°, default) or 1964 (10°)");
   cmd->add_option("--size", args->size, "image width in pixels (height = width·10/9; default 900)")
       ->check(CLI::Range(300, 4000));

@@ -404,7 +404,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
   cmd->add_option("--timeout", args->timeout_s,
-                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3; default: no limit)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-memory", args->max_memory,
                   "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "

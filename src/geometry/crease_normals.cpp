@@ -60,7 +60,9 @@ void copy_attributes(Mesh& mesh, std::uint32_t from) {
 
 }  // namespace
 
-void compute_crease_normals(Mesh& mesh, NormalWeighting weighting, double crease_deg) {
+void compute_crease_normals(Mesh& mesh, NormalWeighting weighting, double crease_deg,
+                            const std::vector<std::uint32_t>& smoothing_groups) {
+  const bool grouped = !smoothing_groups.empty() && smoothing_groups.size() == mesh.triangles.size();
   const std::size_t faces = mesh.triangles.size();
   // Per face: unit normal (zero when degenerate) and, per corner, the weight
   // its face normal gets at that corner.
@@ -95,13 +97,23 @@ void compute_crease_normals(Mesh& mesh, NormalWeighting weighting, double crease
   std::vector<bool> used(original, false);
   // (original vertex, normal) -> vertex, for corners that can share one.
   std::map<std::tuple<std::uint32_t, float, float, float>, std::uint32_t> vertex_of;
+  std::map<std::uint32_t, glm::dvec3> group_sum;
   for (const auto& [key, corners] : around) {
     const bool compare = corners.size() <= kMostFacesCompared;
     glm::dvec3 all(0.0);
     for (const auto& [g, k] : corners) all += unit[g] * corner_weight[g][k];
+    if (grouped) {
+      // Smoothing groups: a face joins exactly the faces of its own group
+      // at this position, whatever the angle; group 0 joins none.
+      group_sum.clear();
+      for (const auto& [g, k] : corners)
+        if (smoothing_groups[g] != 0) group_sum[smoothing_groups[g]] += unit[g] * corner_weight[g][k];
+    }
     for (const auto& [f, k] : corners) {
       glm::dvec3 sum = all;
-      if (compare && unit[f] != glm::dvec3(0.0)) {
+      if (grouped) {
+        sum = smoothing_groups[f] != 0 ? group_sum[smoothing_groups[f]] : unit[f];
+      } else if (compare && unit[f] != glm::dvec3(0.0)) {
         sum = glm::dvec3(0.0);
         for (const auto& [g, j] : corners)
           if (glm::dot(unit[f], unit[g]) >= cos_crease - 1e-12) sum += unit[g] * corner_weight[g][j];

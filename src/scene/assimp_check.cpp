@@ -122,23 +122,29 @@ void check_obj(const std::string& path, const std::string& text, const LoadOptio
 
 }  // namespace
 
-void check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
-  const std::string text = read_file(path, options);
-  if (ext == ".obj") return check_obj(path, text, options);
+std::string check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
+  std::string text = read_file(path, options);
+  if (ext == ".obj") {
+    check_obj(path, text, options);
+    return text;
+  }
   std::uint32_t count = 0;
   if (text.size() >= 84) std::memcpy(&count, text.data() + 80, 4);  // little endian on every machine we build for
   // Binary when the size fits the count, as assimp decides (a binary
   // header may well start with "solid").
   if (ext == ".stl" && text.size() >= 84 && text.size() == 84 + 50ull * count) {
-    return check_estimate(path, count * kStlBytesPerTriangle, std::to_string(count) + " triangles", options);
+    check_estimate(path, count * kStlBytesPerTriangle, std::to_string(count) + " triangles", options);
+    return text;
   }
   if (ext == ".stl") {
     double facets = 0;
     for (std::size_t at = text.find("facet"); at != std::string::npos; at = text.find("facet", at + 5)) ++facets;
-    return check_estimate(path, facets / 2 * kStlBytesPerTriangle,
-                          std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
+    check_estimate(path, facets / 2 * kStlBytesPerTriangle,
+                   std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
+    return text;
   }
   check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()), options);
+  return text;
 }
 
 }  // namespace valgus

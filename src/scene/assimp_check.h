@@ -12,7 +12,8 @@ namespace valgus {
 
 // `ext`: the lower-case extension with its dot. Throws valgus::Error
 // "path: ..." for a reference leaving the file's folder (file_access.h) or
-// when importing would need more than options.memory_limit().
-void check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options);
+// when importing would need more than options.memory_limit(). Returns the
+// file's bytes (the OBJ smoothing-group scan reads them again).
+std::string check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options);
 
 }  // namespace valgus

@@ -10,6 +10,7 @@
 #include "scene/gltf_check.h"
 #include "scene/gltf_textures.h"
 #include "scene/limits.h"
+#include "scene/obj_smoothing.h"
 #include "scene/assimp_check.h"
 #include "scene/ply_reader.h"
 
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace valgus {
@@ -85,10 +87,19 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
     assimp.gltf_textures = &textures;
     file = import_with_assimp(path, assimp);
   } else {
-    check_assimp_input(path, ext, options);
+    const std::string text = check_assimp_input(path, ext, options);
     AssimpOptions assimp;
     assimp.keep_normals = ext != ".stl";
     file = import_with_assimp(path, assimp);
+    // File normals win; only computed ones follow the smoothing groups.
+    if (ext == ".obj" && file.mesh.normals.empty()) {
+      ObjSmoothing smoothing = obj_smoothing_groups(text, file.mesh);
+      if (smoothing.unmatched) {
+        std::fprintf(stderr, "valgus: %s: ignoring the smoothing groups (the importer reordered the faces); the crease angle decides\n",
+                     path.c_str());
+      }
+      file.smoothing_groups = std::move(smoothing.groups);
+    }
   }
   check_mesh(file, path);
   return file;

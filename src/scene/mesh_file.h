@@ -30,6 +30,10 @@ struct MeshFile {
   // glTF cameras in world space (perspective ones; near/far as the file
   // gives them), in file order.
   std::vector<Camera> cameras;
+  // OBJ without `vn`: the smoothing group of each triangle (0 = off), which
+  // then decides the computed normals instead of the crease angle. Empty
+  // for other files and OBJ files without `s` statements.
+  std::vector<std::uint32_t> smoothing_groups;
 };
 
 // Throws valgus::Error "path: what" for a missing, unreadable or malformed

@@ -16,7 +16,8 @@ Mesh scene_mesh(MeshFile file, const NormalRecipe& normals, const MaterialPlacem
   mesh.tangents = std::move(file.mesh.tangents);
   if (file.mesh.normals.empty()) {
     // Faces are gathered by position, so UV or colour seams do not crease.
-    compute_crease_normals(mesh, normals.weighting, normals.crease_deg);
+    // OBJ smoothing groups, where the file has them, replace the angle.
+    compute_crease_normals(mesh, normals.weighting, normals.crease_deg, file.smoothing_groups);
   } else {
     mesh.normals = std::move(file.mesh.normals);
   }
