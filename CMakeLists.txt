@@ -142,6 +142,7 @@ foreach(file ${VALGUS_PYTHON_FILES})
   get_filename_component(name ${file} NAME)
   configure_file(${file} ${CMAKE_BINARY_DIR}/python/valgus/${name} COPYONLY)
 endforeach()
+include(cmake/python_install.cmake)
 
 option(VALGUS_TESTS "Build the tests" ON)
 if(VALGUS_TESTS)
@@ -161,7 +162,7 @@ if(VALGUS_TESTS)
   # The installed package, used from outside the tree (tests/install/).
   add_test(NAME InstalledPackage.CMakeAndPkgConfig
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check-install.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_CURRENT_SOURCE_DIR})
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${Python3_EXECUTABLE})
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
   # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
   # where Xvfb, xdotool or ImageMagick is missing.

@@ -6,7 +6,7 @@
 # exit 0, and the shared builds must load libvalgus.so from the prefix (not
 # have linked the archive); the installed valgus must run from there, and its
 # man page must be installed and readable by man.
-# Usage: check-install.sh BUILD_DIR SOURCE_DIR
+# Usage: check-install.sh BUILD_DIR SOURCE_DIR [PYTHON]
 set -euo pipefail
 build=$1 source=$2
 work=$(mktemp -d /tmp/valgus-install-XXXXXX)
@@ -19,13 +19,16 @@ lib=$(ls "$work"/prefix/lib*/libvalgus.so.* 2>/dev/null | head -1 || true)
 if [ -z "$lib" ]; then echo "no libvalgus.so installed (configure with -DVALGUS_SHARED=ON, the default)"; exit 1; fi
 libdir=$(dirname "$lib")
 # The program needs libvalgus.so.N and resolves it to the installed file.
+# (Outputs are captured first: grep -q stopping early would fail the pipe.)
 uses_shared() {
-  readelf -d "$1" | grep -q 'NEEDED.*libvalgus\.so' || { echo "$1 does not link libvalgus.so"; exit 1; }
-  LD_LIBRARY_PATH="$libdir" ldd "$1" | grep -q "libvalgus\.so.* => $libdir/" || { echo "$1 does not load $libdir/libvalgus.so"; exit 1; }
+  local dynamic loads
+  dynamic=$(readelf -d "$1") loads=$(LD_LIBRARY_PATH="$libdir" ldd "$1")
+  grep -q 'NEEDED.*libvalgus\.so' <<<"$dynamic" || { echo "$1 does not link libvalgus.so"; exit 1; }
+  grep -q "libvalgus\.so.* => $libdir/" <<<"$loads" || { echo "$1 does not load $libdir/libvalgus.so"; exit 1; }
 }
 uses_shared "$work/build/consumer_shared"
 LD_LIBRARY_PATH="$libdir" "$work/build/consumer_shared"
-if readelf -d "$work/build/consumer_static" | grep -q 'NEEDED.*libvalgus'; then echo "consumer_static needs libvalgus.so"; exit 1; fi
+if grep -q 'NEEDED.*libvalgus' <<<"$(readelf -d "$work/build/consumer_static")"; then echo "consumer_static needs libvalgus.so"; exit 1; fi
 "$work/build/consumer_static"
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
 # shellcheck disable=SC2046
@@ -47,4 +50,23 @@ text=$(MANWIDTH=120 man -l "$page" 2>"$work/man.err")
 for want in "valgus color delta-e" "--crease" "--screenshot" "--kl" "EXIT STATUS"; do
   grep -qF -- "$want" <<<"$text" || { echo "man page lacks $want"; exit 1; }
 done
+# The Python package, imported from the install (not the build tree) by the
+# interpreter it was built for; an ASan build's module needs the sanitizer
+# runtime preloaded, so it is not imported there.
+module=$(ls "$work"/prefix/lib/python3*/dist-packages/valgus/_valgus*.so 2>/dev/null | head -1 || true)
+[ -n "$module" ] || { echo "the Python package is not installed under lib/python3.X/dist-packages"; exit 1; }
+python=${3:-/usr/bin/python3}
+if grep -q __asan_ <<<"$(nm -D --undefined-only "$module")"; then
+  echo "Python import from the install skipped: sanitizer build"
+else
+  PYTHONPATH=$(dirname "$(dirname "$module")") "$python" -c '
+import sys, numpy as np, valgus, valgus.color
+assert valgus.__file__.startswith(sys.argv[1]), valgus.__file__
+lab = valgus.color.convert(np.array([1.0, 1.0, 1.0]), "srgb", "lab")
+assert abs(lab[0] - 100) < 1e-9 and abs(lab[1]) < 1e-9 and abs(lab[2]) < 1e-9, lab
+scene = valgus.Scene({"image": {"width": 8, "height": 6, "background": [0.25, 0.5, 1.0]}})
+image = valgus.render(scene)
+assert image.shape == (6, 8, 3) and np.allclose(image, [0.25, 0.5, 1.0]), image[0, 0]
+print("import valgus from", valgus.__file__)' "$work/prefix"
+fi
 echo "install check passed"

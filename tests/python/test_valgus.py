@@ -79,7 +79,7 @@ def test_delta_e_2000_matches_sharma_wu_dalal_test_pairs():
     np.testing.assert_allclose(delta_E(a, a[0]), [0, delta_E(a[1], a[0]), delta_E(a[2], a[0])])
     np.testing.assert_allclose(delta_E(b, a), delta_E(a, b), atol=1e-12)
     with pytest.raises(ValueError):
-        delta_E(a, b, method="CIE 1976")
+        delta_E(a, b, method="CMC")
 
 
 def test_spectrum_to_xyz_of_the_perfect_reflector_is_the_cie_d65_white():
