@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
             }
             return;
           }
-          embree.intersect_coherent(rays, unsigned(n));
+          embree.intersect_stream(rays, unsigned(n), true);
           if (mode == 0) return;
           int m = 0;
           for (int i = 0; i < n; ++i) {

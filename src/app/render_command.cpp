@@ -219,16 +219,26 @@ RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const L
   return shadows;
 }
 
-// Each of `repeat` calls of frame() timed, in ms.
+// The process's CPU time so far (all threads, user + system), in ms.
+double cpu_ms() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+// Each of `repeat` calls of frame() timed, in ms; `cpu` gains their CPU time.
 template <typename Frame>
-std::vector<double> timed_frames(int repeat, Frame&& frame) {
+std::vector<double> timed_frames(int repeat, double& cpu, Frame&& frame) {
   std::vector<double> ms;
+  const double cpu_start = cpu_ms();
   for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  cpu += cpu_ms() - cpu_start;
   return ms;
 }
 
@@ -267,15 +277,15 @@ class FrameRenderer {
   std::vector<double> render(const Scene& scene, const std::string& output, RenderTimeout& timeout) {
     std::vector<double> ms;
     if (tracer_) {
-      ms = timed_frames(args_.repeat, [&] {
+      ms = timed_frames(args_.repeat, cpu_ms_, [&] {
         tracer_->render(scene, image_, &rays_);
         builds_.scene_builds += rays_.scene_builds;
       });
     } else {
       if (shadows_.rays) builds_.scene_builds += shadows_.rays->update(scene) ? 1 : 0;
       if (shadows_.maps) builds_.shadow_maps += shadows_.maps->update(scene);
-      ms = linear_ ? timed_frames(args_.repeat, [&] { renderer_->render(scene, image_, &stats_); })
-                   : timed_frames(args_.repeat, [&] { renderer_->render(scene, srgb_, &stats_); });
+      ms = linear_ ? timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, image_, &stats_); })
+                   : timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, srgb_, &stats_); });
     }
     ++frames_done_;
     timeout.start_writing();
@@ -291,6 +301,7 @@ class FrameRenderer {
   const RenderStats& stats() const { return stats_; }
   const TraceStats& rays() const { return rays_; }
   const BuildCounts& builds() const { return builds_; }
+  double cpu_ms() const { return cpu_ms_; }  // of all timed frames
 
  private:
   const RenderArgs& args_;
@@ -305,6 +316,7 @@ class FrameRenderer {
   RenderStats stats_;
   TraceStats rays_;
   BuildCounts builds_;
+  double cpu_ms_ = 0;
 };
 
 void run(const RenderArgs& args) {
@@ -343,6 +355,7 @@ void run(const RenderArgs& args) {
   RenderStats stats;
   TraceStats rays;
   BuildCounts builds;
+  double cpu = 0;
   {
     FrameRenderer renderer(args, options, scene, linear, frames ? range.last - range.first + 1 : 1);
     if (frames) {
@@ -358,6 +371,7 @@ void run(const RenderArgs& args) {
     stats = renderer.stats();
     rays = renderer.rays();
     builds = renderer.builds();
+    cpu = renderer.cpu_ms();
   }
 
   if (to_stdout) {
@@ -393,7 +407,9 @@ void run(const RenderArgs& args) {
                                    {"triangles", stats.triangles_in},
                                    {"width", scene.width},
                                    {"height", scene.height},
-                                   {"peak_rss_mb", peak_rss_mb()}};
+                                   {"peak_rss_mb", peak_rss_mb()},
+                                   // CPU time per frame, all threads: what a frame costs on a busy machine
+                                   {"cpu_ms", cpu / static_cast<double>(n)}};
     if (ray) {
       std::uint64_t triangles = 0;
       for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();

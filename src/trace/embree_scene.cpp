@@ -38,16 +38,16 @@ void check(RTCDevice device, const char* what) {
   if (e != RTC_ERROR_NONE) throw Error(std::string("Embree: ") + what + " failed (error " + std::to_string(int(e)) + ")");
 }
 
-// A triangle geometry over `positions` transformed by `m` (identity: object space).
-RTCGeometry triangles(RTCDevice device, const Mesh& mesh, const glm::mat4& m, EmbreeScene* user) {
+// A triangle geometry over `positions` transformed by `m` (identity: object
+// space); `vertices` is set to its vertex buffer.
+RTCGeometry triangles(RTCDevice device, const Mesh& mesh, const glm::mat4& m, EmbreeScene* user,
+                      const glm::vec3*& vertices) {
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   // Embree's own buffers: aligned and padded as its SIMD loads need.
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), mesh.positions.size()));
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const glm::vec3 p = glm::vec3(m * glm::vec4(mesh.positions[i], 1.0f));
-    v[3 * i] = p.x, v[3 * i + 1] = p.y, v[3 * i + 2] = p.z;
-  }
+  auto* v = static_cast<glm::vec3*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                            sizeof(glm::vec3), mesh.positions.size()));
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) v[i] = glm::vec3(m * glm::vec4(mesh.positions[i], 1.0f));
+  vertices = v;
   auto* t = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                 3 * sizeof(std::uint32_t), mesh.triangles.size()));
   std::copy_n(&mesh.triangles[0].x, 3 * mesh.triangles.size(), t);
@@ -100,6 +100,7 @@ bool EmbreeScene::update(const Scene& scene) {
 void EmbreeScene::build(const Scene& scene) {
   release();
   objects_.clear();
+  world_normals_.assign(scene.objects.size(), {});
   std::vector<int> users(scene.meshes.size(), 0);
   for (const Object& o : scene.objects) ++users[o.mesh];
   std::vector<RTCScene> prototype(scene.meshes.size(), nullptr);
@@ -116,11 +117,17 @@ void EmbreeScene::build(const Scene& scene) {
     if (mesh.triangles.empty()) continue;
     RTCGeometry g;
     if (users[o.mesh] == 1) {
-      g = triangles(device_, mesh, o.model, this);
+      TraceObject& t = objects_[i];
+      g = triangles(device_, mesh, o.model, this, t.world_positions);
+      std::vector<glm::vec3>& normals = world_normals_[i];
+      normals.reserve(mesh.normals.size());
+      for (const glm::vec3& n : mesh.normals) normals.push_back(glm::normalize(t.normal_matrix * n));
+      t.world_normals = normals.empty() ? nullptr : normals.data();
     } else {
       if (!prototype[o.mesh]) {
         RTCScene s = rtcNewScene(device_);
-        RTCGeometry t = triangles(device_, mesh, glm::mat4(1.0f), this);
+        const glm::vec3* object_space;
+        RTCGeometry t = triangles(device_, mesh, glm::mat4(1.0f), this, object_space);
         rtcAttachGeometry(s, t);
         rtcReleaseGeometry(t);
         rtcCommitScene(s);
@@ -179,10 +186,10 @@ bool EmbreeScene::intersect(const glm::vec3& org, const glm::vec3& dir, float tn
   return hit(rh, out);
 }
 
-void EmbreeScene::intersect_coherent(RTCRayHit* rays, unsigned count) const {
+void EmbreeScene::intersect_stream(RTCRayHit* rays, unsigned count, bool coherent) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  context.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   for (unsigned i = 0; i < count; ++i) clear_hit(rays[i]);
   rtcIntersect1M(scene_, &context, rays, count, sizeof(RTCRayHit));
 }

@@ -28,6 +28,12 @@ struct TraceObject {
   std::uint32_t material;   // unless the mesh has per-triangle materials
   ShadingMode shading;
   bool mirrored;            // det M < 0: object-space winding is reversed in the world
+  // An object given to Embree in world space (not instanced): its vertices
+  // as Embree holds them (M applied) and its normals transformed by the
+  // normal matrix and normalised, once per build instead of at every hit;
+  // nullptr for an instance, whose hits transform the mesh's own.
+  const glm::vec3* world_positions = nullptr;
+  const glm::vec3* world_normals = nullptr;
 };
 
 struct RayHit {
@@ -60,9 +66,10 @@ class EmbreeScene {
   // Nearest hit along org + t dir, t in (tnear, tfar).
   bool intersect(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar, RayHit& hit) const;
   bool occluded(const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar) const;
-  // Many coherent rays at once (a tile's camera rays): Embree's stream API;
-  // then hit() reads each result.
-  void intersect_coherent(RTCRayHit* rays, unsigned count) const;
+  // Many rays at once: Embree's stream API, told whether they are coherent
+  // (a tile's camera rays) or not (secondary rays: Embree then traces them
+  // one by one, but without a call per ray); then hit() reads each result.
+  void intersect_stream(RTCRayHit* rays, unsigned count, bool coherent) const;
   static void set_ray(RTCRay& ray, const glm::vec3& org, const glm::vec3& dir, float tnear, float tfar);
   static bool hit(const RTCRayHit& rh, RayHit& hit);
   RTCScene handle() const { return scene_; }
@@ -74,6 +81,7 @@ class EmbreeScene {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<RTCScene> prototypes_;  // per shared mesh
+  std::vector<std::vector<glm::vec3>> world_normals_;  // per object in world space
   std::vector<TraceObject> objects_;
   std::vector<std::uint8_t> shows_back_;
   float extent_ = 1;

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 
 namespace valgus {
 
@@ -25,27 +26,53 @@ namespace {
 
 constexpr int kTile = 16;
 
-// One tile's camera rays, their hits as points for the shadow batch, and
-// the visibilities found: per thread, reused from tile to tile.
+// One tile's rays (its camera rays, then the secondary rays from their
+// hits, in batches of up to kCount), their hits as points for the shadow
+// batch, and the visibilities found: per thread, reused from tile to tile,
+// so that a frame allocates nothing per ray once each thread's buffers have
+// grown.
 struct TileRays {
-  static constexpr int kCount = kTile * kTile, kCapacity = kCount;
+  static constexpr int kCount = kTile * kTile;
   RTCRayHit rays[kCount];
   glm::vec3 sum[kCount];
   SurfacePoint point[kCount];
-  int index[kCount];  // the tile pixel of each hit
-  float px[kCapacity], py[kCapacity], pz[kCapacity], nx[kCapacity], ny[kCapacity], nz[kCapacity];
-  float gx[kCapacity], gy[kCapacity], gz[kCapacity];
-  std::uint32_t key[kCapacity];
+  int index[kCount];  // the ray of each hit
+  float px[kCount], py[kCount], pz[kCount], nx[kCount], ny[kCount], nz[kCount];
+  float gx[kCount], gy[kCount], gz[kCount];
+  std::uint32_t key[kCount];
   std::vector<float> visible;
   std::vector<RTCRay> stream;
+  static constexpr std::size_t kMaxWave = 16 * kCount;
+  std::vector<SecondaryRay> secondary, next;  // this bounce's rays, and those they spawn
 
-  void set(int h, int pixel, const SurfacePoint& s, std::uint32_t k) {
-    index[h] = pixel;
+  void set(int h, int ray, const SurfacePoint& s, std::uint32_t k) {
+    index[h] = ray;
     px[h] = s.p.x, py[h] = s.p.y, pz[h] = s.p.z;
     nx[h] = s.n.x, ny[h] = s.n.y, nz[h] = s.n.z;
     gx[h] = s.ng.x, gy[h] = s.ng.y, gz[h] = s.ng.z;
     key[h] = k;
   }
+
+  // Traces rays[0, n) as one Embree stream and the shadow rays from their
+  // hits (pixel_key(i): the pixel of ray i) towards each light as one
+  // batch; returns the number of hits, hit h being ray index[h] at point[h].
+  template <typename PixelKey>
+  int trace(const EmbreeScene& embree, const ShadowRays& shadows, int n, bool coherent, std::uint32_t sample,
+            std::uint32_t depth, PixelKey&& pixel_key, RayCounts& c) {
+    embree.intersect_stream(rays, static_cast<unsigned>(n), coherent);
+    int hits = 0;
+    for (int i = 0; i < n; ++i) {
+      RayHit hit;
+      if (!EmbreeScene::hit(rays[i], hit)) continue;
+      point[hits] = surface_point(embree, hit, direction(i));
+      set(hits, i, point[hits], pixel_key(i));
+      ++hits;
+    }
+    shadows.batch({px, py, pz, nx, ny, nz, gx, gy, gz, key, std::size_t(hits), visible.data(), std::size_t(kCount)},
+                  sample, stream, c.shadow, depth);
+    return hits;
+  }
+  glm::vec3 direction(int i) const { return {rays[i].ray.dir_x, rays[i].ray.dir_y, rays[i].ray.dir_z}; }
 };
 
 }  // namespace
@@ -88,47 +115,69 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
       const int x1 = std::min(x0 + kTile, scene.width), y1 = std::min(y0 + kTile, scene.height);
       // A tile's camera rays for one pixel sample go to Embree as one
       // coherent stream, and so do the shadow rays from their hits towards
-      // each light; each hit is then shaded (and its secondary rays traced,
-      // one by one) with those visibilities.
+      // each light; each hit is then shaded with those visibilities. Its
+      // secondary rays are traced after all hits are shaded, as streams of
+      // up to a tile's count with their own shadow batches, bounce by
+      // bounce; each adds k times what it finds to its pixel, k the product
+      // of the factors along its path (Whitted's sum, unrolled).
       const int w = x1 - x0, n = w * (y1 - y0);
       std::unique_ptr<TileRays>& storage = tile_rays_storage.local();
       if (!storage) storage = std::make_unique<TileRays>();
       TileRays& t = *storage;
       std::fill_n(t.sum, n, glm::vec3(0));
-      const std::size_t stride = TileRays::kCount;
+      constexpr std::size_t stride = TileRays::kCount;
       t.visible.resize(stride * lights.size());
+      const auto pixel_of = [&](int i) { return static_cast<std::uint32_t>((y0 + i / w) * scene.width + x0 + i % w); };
       for (int k = 0; k < pixel_strata.count(); ++k) {
+        const auto sample = static_cast<std::uint32_t>(k);
         for (int i = 0; i < n; ++i) {
-          const int x = x0 + i % w, y = y0 + i / w;
-          const SampleKey key{static_cast<std::uint32_t>(y * scene.width + x), static_cast<std::uint32_t>(k), 0, 0};
-          const glm::vec2 at = pixel_strata.sample(k, key.hash());
-          EmbreeScene::set_ray(t.rays[i].ray, camera.eye(), camera.direction(float(x) + at.x, float(y) + at.y),
-                               camera.near(), camera.far());
+          const glm::vec2 at = pixel_strata.sample(k, SampleKey{pixel_of(i), sample, 0, 0}.hash());
+          const float x = float(x0 + i % w) + at.x, y = float(y0 + i / w) + at.y;
+          EmbreeScene::set_ray(t.rays[i].ray, camera.eye(), camera.direction(x, y), camera.near(), camera.far());
         }
-        embree.intersect_coherent(t.rays, static_cast<unsigned>(n));
         c.camera += n;
-        int hits = 0;
-        for (int i = 0; i < n; ++i) {
-          RayHit hit;
-          if (!EmbreeScene::hit(t.rays[i], hit)) continue;
-          const glm::vec3 dir(t.rays[i].ray.dir_x, t.rays[i].ray.dir_y, t.rays[i].ray.dir_z);
-          t.point[hits] = surface_point(embree, hit, dir);
-          t.set(hits, i, t.point[hits], static_cast<std::uint32_t>((y0 + i / w) * scene.width + x0 + i % w));
-          ++hits;
-        }
-        shadows.batch({t.px, t.py, t.pz, t.nx, t.ny, t.nz, t.gx, t.gy, t.gz, t.key, std::size_t(hits), t.visible.data(),
-                       stride},
-                      static_cast<std::uint32_t>(k), t.stream, c.shadow);
-        int next = 0;
-        for (int i = 0; i < n; ++i) {
-          if (next < hits && t.index[next] == i) {
-            const SampleKey key{t.key[next], static_cast<std::uint32_t>(k), 0, 0};
-            const glm::vec3 dir(t.rays[i].ray.dir_x, t.rays[i].ray.dir_y, t.rays[i].ray.dir_z);
-            t.sum[i] += whitted.shade(t.point[next], dir, 0, 1.0f, key, c, t.visible.data() + next, stride);
-            ++next;
-          } else {
+        const int hits = t.trace(embree, shadows, n, true, sample, 0, pixel_of, c);
+        t.secondary.clear();
+        for (int h = 0, i = 0; i < n; ++i) {
+          if (h == hits || t.index[h] != i) {
             t.sum[i] += whitted.background();
+            continue;
           }
+          const std::size_t first = t.secondary.size();
+          t.sum[i] += whitted.shade(t.point[h], t.direction(i), 0, 1.0f, {t.key[h], sample, 0, 0}, c,
+                                    t.visible.data() + h, stride, &t.secondary);
+          for (std::size_t r = first; r < t.secondary.size(); ++r) t.secondary[r].pixel = i;
+          ++h;
+        }
+        // Wave by wave: the secondary rays of one bounce, in streams of up
+        // to a tile's count, defer theirs to the next wave, until none is
+        // left. A wave holds at most kMaxWave rays (a scene whose k_r +
+        // transmission exceed 1 doubles its rays at every bounce): past
+        // that, shade() traces the rest of a path itself, depth first.
+        for (std::uint32_t depth = 1; !t.secondary.empty(); ++depth) {
+          t.next.clear();
+          for (std::size_t first = 0; first < t.secondary.size(); first += TileRays::kCount) {
+            const int m = static_cast<int>(std::min<std::size_t>(TileRays::kCount, t.secondary.size() - first));
+            const SecondaryRay* wave = t.secondary.data() + first;
+            for (int i = 0; i < m; ++i)
+              EmbreeScene::set_ray(t.rays[i].ray, wave[i].org, wave[i].dir, 0.0f, std::numeric_limits<float>::infinity());
+            const int found = t.trace(embree, shadows, m, false, sample, depth,
+                                      [&](int i) { return pixel_of(wave[i].pixel); }, c);
+            for (int h = 0, i = 0; i < m; ++i) {
+              const SecondaryRay& r = wave[i];
+              glm::vec3 L = whitted.background();
+              if (h < found && t.index[h] == i) {
+                const std::size_t before = t.next.size();
+                L = whitted.shade(t.point[h], r.dir, r.depth, r.weight, r.key, c, t.visible.data() + h, stride,
+                                  before < TileRays::kMaxWave ? &t.next : nullptr);
+                // A child's k scales its parent's radiance: along the path, the product.
+                for (std::size_t j = before; j < t.next.size(); ++j) t.next[j].pixel = r.pixel, t.next[j].k *= r.k;
+                ++h;
+              }
+              t.sum[r.pixel] += r.k * L;
+            }
+          }
+          std::swap(t.secondary, t.next);
         }
       }
       for (int i = 0; i < n; ++i) target.at(x0 + i % w, y0 + i / w) = t.sum[i] / float(pixel_strata.count());

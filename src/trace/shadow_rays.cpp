@@ -64,7 +64,7 @@ float ShadowRays::visibility(std::size_t i, const shading::Incidence& in, const 
 }
 
 void ShadowRays::batch(const shading::ShadowBatch& b, std::uint32_t sample, std::vector<RTCRay>& stream,
-                       std::uint64_t& rays) const {
+                       std::uint64_t& rays, std::uint32_t depth) const {
   for (std::size_t k = 0; k < lights_.size(); ++k) {
     float* visible = b.visible + k * b.stride;
     if (!casts(k)) {
@@ -83,7 +83,7 @@ void ShadowRays::batch(const shading::ShadowBatch& b, std::uint32_t sample, std:
         continue;
       }
       if (is_soft) {
-        visible[i] = visibility(k, in, p, g, {b.key[i], sample, 0, 0}, rays);
+        visible[i] = visibility(k, in, p, g, {b.key[i], sample, 0, depth}, rays);
         continue;
       }
       const ShadowSegment s = centre(k, in, p, g);

@@ -48,9 +48,10 @@ class ShadowRays {
   // rasterizer's query, shading/visibility.h, and the ray tracer's camera
   // hits): hard shadows as one coherent Embree stream per light, in
   // `stream`'s storage; soft ones point by point. `sample`: the pixel
-  // sample the batch belongs to (seeds soft shadows with the key).
+  // sample the batch belongs to and `depth` the bounce of its points (both
+  // seed soft shadows with the key).
   void batch(const shading::ShadowBatch& b, std::uint32_t sample, std::vector<RTCRay>& stream,
-             std::uint64_t& rays) const;
+             std::uint64_t& rays, std::uint32_t depth = 0) const;
 
   bool casts(std::size_t i) const { return shadow_[i].casts; }
   // Whether light i is sampled over its area (else one ray, `centre`).

@@ -8,7 +8,8 @@ SurfacePoint surface_point(const EmbreeScene& scene, const RayHit& hit, const gl
   const glm::uvec3 t = mesh.triangles[hit.triangle];
   const glm::vec3 b(1.0f - hit.u - hit.v, hit.u, hit.v);
   glm::vec3 world[3];
-  for (int k = 0; k < 3; ++k) world[k] = glm::vec3(o.model * glm::vec4(mesh.positions[t[k]], 1.0f));
+  for (int k = 0; k < 3; ++k)
+    world[k] = o.world_positions ? o.world_positions[t[k]] : glm::vec3(o.model * glm::vec4(mesh.positions[t[k]], 1.0f));
   SurfacePoint s;
   s.p = b.x * world[0] + b.y * world[1] + b.z * world[2];
   // Counter-clockwise in the world (the scene re-winds mirrored objects).
@@ -19,7 +20,8 @@ SurfacePoint surface_point(const EmbreeScene& scene, const RayHit& hit, const gl
     s.n = s.ng;
   } else {
     glm::vec3 n(0);
-    for (int k = 0; k < 3; ++k) n += b[k] * glm::normalize(o.normal_matrix * mesh.normals[t[k]]);
+    for (int k = 0; k < 3; ++k)
+      n += b[k] * (o.world_normals ? o.world_normals[t[k]] : glm::normalize(o.normal_matrix * mesh.normals[t[k]]));
     s.n = glm::normalize(n);
   }
   s.back_face = glm::dot(s.ng, dir) > 0;

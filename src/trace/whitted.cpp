@@ -27,7 +27,8 @@ glm::vec3 Whitted::radiance(const glm::vec3& org, const glm::vec3& dir, float tn
 }
 
 glm::vec3 Whitted::shade(const SurfacePoint& s, const glm::vec3& dir, int depth, float weight, SampleKey key,
-                         RayCounts& counts, const float* visible, std::size_t stride) const {
+                         RayCounts& counts, const float* visible, std::size_t stride,
+                         std::vector<SecondaryRay>* deferred) const {
   const TraceMaterial& m = materials_[s.material];
   const glm::vec3 d = glm::normalize(dir);
   key.depth = static_cast<std::uint32_t>(depth);
@@ -45,7 +46,12 @@ glm::vec3 Whitted::shade(const SurfacePoint& s, const glm::vec3& dir, int depth,
     ++counts.secondary;
     SampleKey next = key;
     next.stream = next.stream * 3 + stream;
-    return k * radiance(offset_origin(s.p, s.ng, out, scene_.extent()), out, 0.0f, inf, depth + 1, w, next, counts);
+    const glm::vec3 org = offset_origin(s.p, s.ng, out, scene_.extent());
+    if (deferred) {
+      deferred->push_back({org, out, k, w, next, depth + 1, 0});
+      return glm::vec3(0);
+    }
+    return k * radiance(org, out, 0.0f, inf, depth + 1, w, next, counts);
   };
   // k_r: the material's "mirror" and, for a microfacet model at roughness
   // 0, its specular lobe become a delta (shading::mirror_weight).

@@ -38,6 +38,16 @@ struct RayCounts {
   std::uint64_t camera = 0, secondary = 0, shadow = 0;
 };
 
+// A secondary ray left for the caller to trace (in a batch with others):
+// the radiance it finds is to be scaled by k and added to `pixel`.
+struct SecondaryRay {
+  glm::vec3 org, dir, k;
+  float weight;  // the path's weight at the ray (adaptive depth control)
+  SampleKey key;
+  int depth;
+  int pixel;     // the caller's; shade() leaves it unset
+};
+
 class Whitted {
  public:
   Whitted(const EmbreeScene& scene, const std::vector<TraceMaterial>& materials,
@@ -53,9 +63,12 @@ class Whitted {
                      SampleKey key, RayCounts& counts) const;
   // The same at a surface point already found (the ray's direction
   // `dir`); with `visible` (visible[k * stride], light k), the lights'
-  // visibility is already known (a batch of camera hits), else traced.
+  // visibility is already known (a batch of hits), else traced. With
+  // `deferred`, the secondary rays from s are appended there for the
+  // caller to trace, and left out of the result.
   glm::vec3 shade(const SurfacePoint& s, const glm::vec3& dir, int depth, float weight, SampleKey key,
-                  RayCounts& counts, const float* visible = nullptr, std::size_t stride = 0) const;
+                  RayCounts& counts, const float* visible = nullptr, std::size_t stride = 0,
+                  std::vector<SecondaryRay>* deferred = nullptr) const;
   const glm::vec3& background() const { return background_; }
 
  private:
