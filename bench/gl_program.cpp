@@ -1,5 +1,7 @@
 #include "gl_program.h"
 
+#include "raster/shadow_maps.h"
+
 #include <valgus/error.h>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -28,6 +30,40 @@ uniform vec3 light_direction[NUM_LIGHTS];    // directional: travel; spot: axis 
 uniform vec3 light_attenuation[NUM_LIGHTS];  // c0, c1, c2
 uniform float light_exponent[NUM_LIGHTS];
 uniform float light_cos_cutoff[NUM_LIGHTS];
+#endif
+
+#if NUM_MAPS > 0
+// valgus's shadow-map lookup (src/raster/shadow_maps.cpp, docs/design.md
+// "Shadow maps"): the point moved towards the light by the constant plus
+// slope-scaled bias, then 3 x 3 bilinear depth comparisons one texel apart
+// (each a 2 x 2 hardware comparison), their mean the visible fraction.
+// The slope is taken from the shading normal (valgus: the geometric one).
+uniform sampler2DArrayShadow shadow_maps;
+uniform mat4 map_view_projection[NUM_MAPS];
+uniform vec2 map_texel[NUM_MAPS];  // a texel's world width: x + y w
+uniform float map_size;
+
+float shadow_visibility(int i, vec3 P, vec3 n, vec3 l) {
+  if (LIGHT_MAP[i] < 0) return 1.0;
+  int layer = LIGHT_MAP[i];
+  if (LIGHT_MAPS[i] == 6) {  // the cube face of the major axis of P - light
+    vec3 d = P - light_position[i], a = abs(d);
+    layer += a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0 : 1) : (a.y >= a.z ? (d.y >= 0.0 ? 2 : 3) : (d.z >= 0.0 ? 4 : 5));
+  }
+  float c = dot(n, l);
+  float slope = c > 0.0 ? min(sqrt(max(0.0, 1.0 - c * c)) / c, MAX_SLOPE) : MAX_SLOPE;
+  mat4 vp = map_view_projection[layer];
+  float w = (vp * vec4(P, 1.0)).w;
+  float bias = (map_texel[layer].x + map_texel[layer].y * w) * (CONSTANT_BIAS + SLOPE_BIAS * slope);
+  vec4 clip = vp * vec4(P + bias * l, 1.0);
+  if (clip.w <= 0.0) return 1.0;
+  vec3 win = clip.xyz / clip.w * 0.5 + 0.5;
+  float lit = 0.0;
+  for (int y = -1; y <= 1; ++y)
+    for (int x = -1; x <= 1; ++x)
+      lit += texture(shadow_maps, vec4(win.xy + vec2(x, y) / map_size, float(layer), win.z));
+  return lit / 9.0;
+}
 #endif
 
 // x^y with C's pow at x = 0 (0^0 = 1, else 0): GLSL leaves pow(0, y) undefined.
@@ -61,6 +97,9 @@ vec3 illuminate(vec3 P, vec3 n) {
       float spec = power(max(dot(n, normalize(l + v)), 0.0), shininess);
 #else
       float spec = power(max(dot(2.0 * n_dot_l * n - l, v), 0.0), shininess);
+#endif
+#if NUM_MAPS > 0
+      f *= shadow_visibility(i, P, n, l);
 #endif
       I += f * light_color[i] * (k_d * n_dot_l + k_s * spec);
     }
@@ -146,7 +185,13 @@ std::string light_types(const std::vector<Light>& lights) {
   return list;
 }
 
-std::string preamble(const ProgramKey& key, const std::vector<Light>& lights) {
+std::string int_array(const std::vector<int>& values) {
+  std::string list;
+  for (int v : values) list += (list.empty() ? "" : ", ") + std::to_string(v);
+  return list;
+}
+
+std::string preamble(const ProgramKey& key, const std::vector<Light>& lights, const ShadowLayout& shadows) {
   std::string s = "#version 330 core\n";
   s += "#define FLAT " + std::to_string(key.shading == ShadingMode::flat) + "\n";
   s += "#define PHONG " + std::to_string(key.shading == ShadingMode::phong) + "\n";
@@ -158,7 +203,26 @@ std::string preamble(const ProgramKey& key, const std::vector<Light>& lights) {
   s += "const int DIRECTIONAL = 0, POINT = 1, SPOT = 2;\n";
   if (!lights.empty())
     s += "const int LIGHT_TYPE[NUM_LIGHTS] = int[NUM_LIGHTS](" + light_types(lights) + ");\n";
+  s += "#define NUM_MAPS " + std::to_string(shadows.layers) + "\n";
+  if (shadows.layers > 0) {
+    s += "const int LIGHT_MAP[NUM_LIGHTS] = int[NUM_LIGHTS](" + int_array(shadows.first) + ");\n";
+    s += "const int LIGHT_MAPS[NUM_LIGHTS] = int[NUM_LIGHTS](" + int_array(shadows.count) + ");\n";
+    s += "const float CONSTANT_BIAS = " + std::to_string(raster::kConstantBias) + ", SLOPE_BIAS = " +
+         std::to_string(raster::kSlopeBias) + ", MAX_SLOPE = " + std::to_string(raster::kMaxSlope) + ";\n";
+  }
   return s;
+}
+
+// The info log of a shader or program that failed, on one line:
+// read(capacity, buffer) is glGetShaderInfoLog or glGetProgramInfoLog.
+template <typename Read>
+std::string one_line_log(Read&& read) {
+  char log[2048] = {};
+  read(static_cast<GLsizei>(sizeof log), log);
+  std::string line(log);
+  for (char& c : line)
+    if (c == '\n') c = ' ';
+  return line;
 }
 
 GLuint compile(GLenum stage, const std::string& source) {
@@ -168,40 +232,38 @@ GLuint compile(GLenum stage, const std::string& source) {
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    glDeleteShader(shader);
-    std::string line(log);
-    for (char& c : line)
-      if (c == '\n') c = ' ';
-    throw Error(std::string("GLSL: ") + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                " shader does not compile: " + line);
-  }
-  return shader;
+  if (ok) return shader;
+  const std::string log = one_line_log([&](GLsizei n, char* b) { glGetShaderInfoLog(shader, n, nullptr, b); });
+  glDeleteShader(shader);
+  throw Error(std::string("GLSL: ") + (stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+              " shader does not compile: " + log);
 }
 
 }  // namespace
 
-Program::Program(const ProgramKey& key, const std::vector<Light>& lights) : flat_(key.shading == ShadingMode::flat) {
-  const std::string head = preamble(key, lights);
-  const bool lit_per_fragment = key.shading == ShadingMode::phong;
-  const GLuint vertex = compile(GL_VERTEX_SHADER, head + (lit_per_fragment ? "" : kIlluminate) + kVertexShader);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, head + (lit_per_fragment ? kIlluminate : "") + kFragmentShader);
-  id_ = glCreateProgram();
-  glAttachShader(id_, vertex);
-  glAttachShader(id_, fragment);
-  glLinkProgram(id_);
+GLuint link_program(const std::string& vertex_source, const std::string& fragment_source) {
+  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_source);
+  const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_source);
+  const GLuint id = glCreateProgram();
+  glAttachShader(id, vertex);
+  glAttachShader(id, fragment);
+  glLinkProgram(id);
   glDeleteShader(vertex);
   glDeleteShader(fragment);
   GLint ok = 0;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
-    glDeleteProgram(id_);
-    throw Error(std::string("GLSL: program does not link: ") + log);
-  }
+  glGetProgramiv(id, GL_LINK_STATUS, &ok);
+  if (ok) return id;
+  const std::string log = one_line_log([&](GLsizei n, char* b) { glGetProgramInfoLog(id, n, nullptr, b); });
+  glDeleteProgram(id);
+  throw Error("GLSL: program does not link: " + log);
+}
+
+Program::Program(const ProgramKey& key, const std::vector<Light>& lights, const ShadowLayout& shadows)
+    : flat_(key.shading == ShadingMode::flat) {
+  const std::string head = preamble(key, lights, shadows);
+  const bool lit_per_fragment = key.shading == ShadingMode::phong;
+  id_ = link_program(head + (lit_per_fragment ? "" : kIlluminate) + kVertexShader,
+                     head + (lit_per_fragment ? kIlluminate : "") + kFragmentShader);
   view_projection_ = location("view_projection");
   model_ = location("model");
   normal_matrix_ = location("normal_matrix");
@@ -218,6 +280,10 @@ Program::Program(const ProgramKey& key, const std::vector<Light>& lights) : flat
   light_attenuation_ = location("light_attenuation");
   light_exponent_ = location("light_exponent");
   light_cos_cutoff_ = location("light_cos_cutoff");
+  shadow_maps_ = location("shadow_maps");
+  map_view_projection_ = location("map_view_projection");
+  map_texel_ = location("map_texel");
+  map_size_ = location("map_size");
 }
 
 Program::~Program() { glDeleteProgram(id_); }
@@ -265,6 +331,16 @@ void Program::set_material(const Material& material) const {
   glUniform3fv(k_s_, 1, glm::value_ptr(material.specular));
   glUniform1f(shininess_, material.shininess);
   glUniform3fv(emission_, 1, glm::value_ptr(material.emission));
+}
+
+void Program::set_shadow_maps(const std::vector<glm::mat4>& view_projection, const std::vector<glm::vec2>& texel,
+                              int size, int unit) const {
+  if (view_projection.empty()) return;
+  const auto count = static_cast<GLsizei>(view_projection.size());
+  glUniform1i(shadow_maps_, unit);
+  glUniformMatrix4fv(map_view_projection_, count, GL_FALSE, glm::value_ptr(view_projection[0]));
+  glUniform2fv(map_texel_, count, glm::value_ptr(texel[0]));
+  glUniform1f(map_size_, float(size));
 }
 
 }  // namespace valgus::bench

@@ -23,6 +23,18 @@ enum Attribute : GLuint {
   a_centroid = 2,  // flat shading only: the triangle's centroid, object space
 };
 
+// Which lights have shadow maps, and where in the depth-texture array
+// (bench/gl_shadow_maps.h): first[i] the first layer of light i (-1: none),
+// count[i] 1 or 6 (a cube, in OpenGL's face order).
+struct ShadowLayout {
+  std::vector<int> first, count;
+  int layers = 0;
+};
+
+// Compiles and links a vertex and a fragment shader; throws valgus::Error
+// with the compiler's log if GLSL does not compile or link.
+GLuint link_program(const std::string& vertex, const std::string& fragment);
+
 struct ProgramKey {
   ShadingMode shading = ShadingMode::gouraud;
   ReflectionModel model = ReflectionModel::phong;
@@ -33,7 +45,7 @@ struct ProgramKey {
 class Program {
  public:
   // Throws valgus::Error with the compiler's log if GLSL does not compile.
-  Program(const ProgramKey& key, const std::vector<Light>& lights);
+  Program(const ProgramKey& key, const std::vector<Light>& lights, const ShadowLayout& shadows);
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;
@@ -43,6 +55,10 @@ class Program {
   void set_scene(const Scene& scene, const glm::mat4& view_projection) const;
   void set_object(const glm::mat4& model) const;
   void set_material(const Material& material) const;
+  // Layer k's view-projection and texel width (texel_base, texel_per_w),
+  // the maps' size, and the texture unit the depth array is bound to.
+  void set_shadow_maps(const std::vector<glm::mat4>& view_projection, const std::vector<glm::vec2>& texel, int size,
+                       int unit) const;
 
  private:
   GLint location(const char* name) const;
@@ -52,6 +68,7 @@ class Program {
   GLint view_projection_, model_, normal_matrix_, eye_, ambient_;
   GLint k_a_, k_d_, k_s_, shininess_, emission_;
   GLint light_color_, light_position_, light_direction_, light_attenuation_, light_exponent_, light_cos_cutoff_;
+  GLint shadow_maps_, map_view_projection_, map_texel_, map_size_;
 };
 
 }  // namespace valgus::bench

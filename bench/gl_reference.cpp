@@ -2,7 +2,8 @@
 // the reference valgus is measured against (issue 4, docs/performance.md).
 //
 //   gl_reference SCENE [-o out.png] [--width W] [--height H] [--repeat N]
-//                [--warmup K] [--stats-json]        (LP_NUM_THREADS=T sets llvmpipe's threads)
+//                [--warmup K] [--stats-json] [--shadow-map-size N]
+//                                                   (LP_NUM_THREADS=T sets llvmpipe's threads)
 //
 // The scene is read by valgus::load_scene itself, so meshes, normals,
 // materials, lights and camera are exactly what valgus renders. Timing: K
@@ -39,6 +40,7 @@ struct Options {
   int repeat = 1;
   int warmup = 3;
   bool stats_json = false;
+  int shadow_map_size = 0;  // 0: no shadows
 };
 
 double median(std::vector<double> values) {
@@ -86,7 +88,9 @@ void run(const Options& options) {
 
   bench::GlContext context;
   std::fprintf(stderr, "gl_reference: GL_RENDERER = %s\n", context.renderer().c_str());
-  const bench::GlScene gl_scene(scene);
+  const bench::GlScene gl_scene(scene, options.shadow_map_size);
+  gl_scene.render_shadow_maps();  // once, outside the timed frames, as valgus does for a still camera
+  check_gl("while rendering the shadow maps");
   const bench::RenderTarget srgb_target(GL_SRGB8_ALPHA8, scene.width, scene.height);
 
   for (int i = 0; i < options.warmup; ++i) {
@@ -138,6 +142,10 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", options.repeat, "timed frames")->check(CLI::Range(1, 100000));
   app.add_option("--warmup", options.warmup, "untimed frames before timing")->check(CLI::Range(0, 1000));
   app.add_flag("--stats-json", options.stats_json, "print the timing as one JSON line");
+  app.add_option("--shadow-map-size", options.shadow_map_size,
+                 "shadow maps of N x N for the lights with \"shadows\": true, as valgus --shadow-method map "
+                 "(default: no shadows)")
+      ->check(CLI::Range(16, 8192));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

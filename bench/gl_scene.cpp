@@ -38,7 +38,9 @@ GLuint vertex_buffer(const std::vector<Vertex>& vertices) {
 
 }  // namespace
 
-GlScene::GlScene(const Scene& scene) : scene_(scene) {
+GlScene::GlScene(const Scene& scene, int shadow_map_size) : scene_(scene) {
+  const ShadowLayout layout = shadow_layout(scene, shadow_map_size);
+  if (layout.layers > 0) shadow_maps_ = std::make_unique<GlShadowMaps>(scene, layout, shadow_map_size);
   for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
     const Object& object = scene.objects[o];
     const Mesh& mesh = scene.meshes.at(object.mesh);
@@ -57,7 +59,7 @@ GlScene::GlScene(const Scene& scene) : scene_(scene) {
       const Material& m = scene.materials.at(material);
       const ProgramKey key{object.shading, m.model, m.double_sided};
       auto& program = programs_[key];
-      if (!program) program = std::make_unique<Program>(key, scene.lights);
+      if (!program) program = std::make_unique<Program>(key, scene.lights, layout);
       draws_.push_back({o, program.get(), buffers.vao, !flat, first, end - first, material});
       first = end;
     }
@@ -116,6 +118,20 @@ const GlScene::Buffers& GlScene::upload(std::uint32_t mesh_index, bool flat) {
   return b;
 }
 
+// One draw's triangles, back faces culled unless its material is double-sided.
+void GlScene::submit(const Draw& d) const {
+  if (scene_.materials[d.material].double_sided)
+    glDisable(GL_CULL_FACE);
+  else
+    glEnable(GL_CULL_FACE);
+  glBindVertexArray(d.vao);
+  if (d.indexed)
+    glDrawElements(GL_TRIANGLES, 3 * d.triangle_count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(size_t(d.first_triangle) * 3 * sizeof(GLuint)));
+  else
+    glDrawArrays(GL_TRIANGLES, 3 * d.first_triangle, 3 * d.triangle_count);
+}
+
 void GlScene::draw(const RenderTarget& target) const {
   target.bind();
   // The fixed-function state of issue 2, set every frame like everything else.
@@ -132,9 +148,14 @@ void GlScene::draw(const RenderTarget& target) const {
       glm::perspective(glm::radians(camera.fov_y_deg), float(scene_.width) / float(scene_.height), camera.near,
                        camera.far) *
       glm::lookAt(camera.eye, camera.target, camera.up);
+  constexpr int kShadowUnit = 0;
+  if (shadow_maps_) shadow_maps_->bind(kShadowUnit);
   for (const auto& [key, program] : programs_) {
     program->use();
     program->set_scene(scene_, view_projection);
+    if (shadow_maps_)
+      program->set_shadow_maps(shadow_maps_->view_projections(), shadow_maps_->texels(), shadow_maps_->size(),
+                               kShadowUnit);
   }
   const Program* current = nullptr;
   for (const Draw& d : draws_) {
@@ -145,17 +166,21 @@ void GlScene::draw(const RenderTarget& target) const {
     current->set_object(scene_.objects[d.object].model);
     const Material& material = scene_.materials[d.material];
     current->set_material(material);
-    if (material.double_sided)
-      glDisable(GL_CULL_FACE);
-    else
-      glEnable(GL_CULL_FACE);
-    glBindVertexArray(d.vao);
-    if (d.indexed)
-      glDrawElements(GL_TRIANGLES, 3 * d.triangle_count, GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(size_t(d.first_triangle) * 3 * sizeof(GLuint)));
-    else
-      glDrawArrays(GL_TRIANGLES, 3 * d.first_triangle, 3 * d.triangle_count);
+    submit(d);
   }
+  glBindVertexArray(0);
+}
+
+void GlScene::render_shadow_maps() const {
+  if (!shadow_maps_) return;
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+  shadow_maps_->render([&](const glm::mat4&, GLint model) {
+    for (const Draw& d : draws_) {
+      glUniformMatrix4fv(model, 1, GL_FALSE, &scene_.objects[d.object].model[0][0]);
+      submit(d);
+    }
+  });
   glBindVertexArray(0);
 }
 

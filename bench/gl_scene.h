@@ -5,6 +5,7 @@
 // only the uploaded meshes persist between frames.
 #include "gl_api.h"
 #include "gl_program.h"
+#include "gl_shadow_maps.h"
 #include "gl_target.h"
 
 #include <valgus/scene.h>
@@ -19,14 +20,19 @@ namespace valgus::bench {
 
 class GlScene {
  public:
-  // Needs a current context; keeps a reference to `scene`, which must outlive it.
-  explicit GlScene(const Scene& scene);
+  // Needs a current context; keeps a reference to `scene`, which must
+  // outlive it. shadow_map_size > 0: the lights with "shadows": true get
+  // shadow maps of that size (bench/gl_shadow_maps.h).
+  explicit GlScene(const Scene& scene, int shadow_map_size = 0);
   ~GlScene();
   GlScene(const GlScene&) = delete;
   GlScene& operator=(const GlScene&) = delete;
 
   // Clears `target` to the background and draws every object (no glFinish).
   void draw(const RenderTarget& target) const;
+  // Renders the shadow maps (if any): once, as valgus renders its maps once
+  // for frames whose camera and scene do not change.
+  void render_shadow_maps() const;
   std::uint64_t triangles() const { return triangles_; }
 
  private:
@@ -45,12 +51,14 @@ class GlScene {
   };
 
   const Buffers& upload(std::uint32_t mesh, bool flat);
+  void submit(const Draw& d) const;
 
   const Scene& scene_;
   std::map<ProgramKey, std::unique_ptr<Program>> programs_;
   std::map<std::pair<std::uint32_t, bool>, Buffers> buffers_;  // (mesh, flat layout)
   std::vector<Draw> draws_;
   std::uint64_t triangles_ = 0;
+  std::unique_ptr<GlShadowMaps> shadow_maps_;
 };
 
 }  // namespace valgus::bench

@@ -8,39 +8,26 @@
 #                      without and with ray-traced shadows, the ray tracer, POV-Ray
 #   ray-mirror-glass   mirror, glass and diffuse spheres on a mirroring floor:
 #                      the ray tracer, POV-Ray
+# and the bunny's rasterizer shadows through shadow maps (RAY_MAP_SIZE texels,
+# default 2048) against the GL reference on llvmpipe with the same maps.
 # valgus and POV-Ray alternate, RAY_ROUNDS times (default 3); each cell is the
 # median. valgus's time is its median frame of RAY_REPEAT (default 3) frames
 # (the Embree BVH is built in the first frame and reused); POV-Ray's is its
 # own "Trace Time" (parsing and bounding excluded). Rays per second count
 # camera + secondary + shadow rays. Writes bench/ray-results.md.
 set -euo pipefail
-
-[[ $# -eq 1 && -d "$1" ]] || { echo "usage: bench/ray_run.sh BUILD_FOLDER" >&2; exit 2; }
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-BUILD=$(cd "$1" && pwd)
-VALGUS=$BUILD/valgus
+source "$(dirname "$0")/bench_lib.sh"
+bench_start ray_run.sh "$@"
 POV_SCENE=$BUILD/bench/pov_scene
-COMPARE=$BUILD/bench/compare_png
 EMBREE_RAYS=$BUILD/bench/embree_rays
 ROUNDS=${RAY_ROUNDS:-3}
 REPEAT=${RAY_REPEAT:-3}
 THREADS=${RAY_THREADS:-2}
+MAP_SIZE=${RAY_MAP_SIZE:-2048}
 OUT=$BUILD/ray-bench-out
 mkdir -p "$OUT"
-for tool in "$VALGUS" "$POV_SCENE" "$COMPARE" "$EMBREE_RAYS"; do
-  [[ -x $tool ]] || { echo "ray_run.sh: $tool is missing: configure with -DVALGUS_BENCH=ON and build" >&2; exit 1; }
-done
+require_tools "$VALGUS" "$POV_SCENE" "$COMPARE" "$EMBREE_RAYS" "$GL_REFERENCE"
 command -v povray > /dev/null || { echo "ray_run.sh: povray is not installed (Debian package povray)" >&2; exit 1; }
-load_before=$(cut -d' ' -f1-3 /proc/loadavg)
-
-json_field() {
-  local line=$1 key=$2
-  if [[ $line =~ \"$key\":([^,\}]*) ]]; then echo "${BASH_REMATCH[1]}"; fi
-}
-median() { tr ' ' '\n' | { grep -v '^$' || true; } | sort -g | awk '{v[NR] = $1} END {
-  if (NR == 0) print ""; else if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-fmt() { [[ -n $1 ]] && printf "%.${2:-1}f" "$1" || printf "n/a"; }
-ratio() { [[ -n $1 && -n $2 ]] && awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }' || printf "n/a"; }
 
 # valgus_ms SCENE IMAGE ARGS...: one run; sets ms and rays (per frame).
 valgus_run() {
@@ -101,6 +88,31 @@ row raster-bunny-shadows ray-bunny-shadows "--shadows" 0
 row ray-bunny-shadows ray-bunny-shadows "--renderer ray" 1
 row ray-mirror-glass ray-mirror-glass "--renderer ray" 1
 
+# The rasterizer's shadow maps against the GL reference on llvmpipe doing the
+# same (bench/gl_shadow_maps.h: the same projections, size and PCF): both
+# render their maps once before the timed frames (the camera does not move),
+# so the frames time the shaded pass with its lookups. Alternating rounds.
+gl_row() {  # gl_row NAME SCENE
+  local name=$1 scene=$ROOT/bench/scenes/$2.json v_list="" g_list="" round line psnr="n/a"
+  for ((round = 1; round <= ROUNDS; ++round)); do
+    line=$("$VALGUS" render "$scene" -o "$OUT/$name-valgus.png" --repeat "$REPEAT" --stats-json --threads "$THREADS" \
+      --quiet --shadow-method map --shadow-map-size "$MAP_SIZE" | tail -n 1) || line=""
+    v_list+=" $(json_field "$line" median_ms)"
+    line=$(LP_NUM_THREADS=$THREADS "$GL_REFERENCE" "$scene" -o "$OUT/$name-llvmpipe.png" --repeat "$REPEAT" \
+      --stats-json --shadow-map-size "$MAP_SIZE" 2> /dev/null | tail -n 1) || line=""
+    g_list+=" $(json_field "$line" median_ms)"
+  done
+  if [[ -f $OUT/$name-valgus.png && -f $OUT/$name-llvmpipe.png ]]; then
+    psnr=$(json_field "$("$COMPARE" "$OUT/$name-valgus.png" "$OUT/$name-llvmpipe.png" --diff "$OUT/$name-diff.png")" psnr_db)
+  fi
+  local v_ms g_ms
+  v_ms=$(median <<< "$v_list") g_ms=$(median <<< "$g_list")
+  gl_rows+="| $name | $MAP_SIZE | $(fmt "$v_ms" 0) | $(fmt "$g_ms" 0) | $(ratio "$g_ms" "$v_ms") | $(db "$psnr") |
+"
+}
+gl_rows=""
+gl_row raster-bunny-shadow-maps ray-bunny-shadows
+
 # Embree alone on the same scenes (bench/embree_rays: no shading), the yardstick for the rays/s above.
 embree_rows=""
 for scene in ray-bunny-shadows ray-mirror-glass; do
@@ -117,7 +129,7 @@ Written by \`bench/ray_run.sh\` (\`make bench\` runs it after bench/run.sh).
 - Date: $(date -u '+%Y-%m-%d %H:%M UTC'); commit $(git -C "$ROOT" rev-parse --short HEAD)
 - CPU: $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(nproc) logical cores, $THREADS threads;
   load average before the run: $load_before, at the end: $(cut -d' ' -f1-3 /proc/loadavg)
-$(awk -v l="${load_before%% *}" 'BEGIN { if (l > 0.5) print "- **The machine was busy (1-minute load " l "): these timings are not quotable; rerun on an idle machine.**" }')
+$(busy_note)
 - $(povray --version 2>&1 | grep -m1 -o 'POV-Ray [0-9.]*' || echo POV-Ray), Embree $(dpkg-query -W -f='${Version}' libembree3-3 2>/dev/null || echo "?")
 - Each cell: median over $ROUNDS alternating runs. valgus ms: median frame of $REPEAT; POV-Ray ms: its trace time.
   ratio = POV-Ray ms / valgus ms (goal for the ray tracer: >= 5). Mrays/s: camera + secondary + shadow
@@ -128,6 +140,16 @@ $(awk -v l="${load_before%% *}" 'BEGIN { if (l > 0.5) print "- **The machine was
 | run | valgus ms | POV-Ray ms | ratio | valgus rays | valgus Mrays/s | POV-Ray rays | POV-Ray Mrays/s | PSNR dB |
 |---|---|---|---|---|---|---|---|---|
 $rows
+
+The rasterizer's shadow maps (\`--shadow-method map\`, a 2048-texel map per directional light
+and a cube of six per point light, 3 x 3 bilinear PCF) against Mesa's llvmpipe rendering the same
+maps through the GL reference (\`bench/gl_reference --shadow-map-size\`): both render their maps
+once, before the timed frames; ms per frame, median of $ROUNDS alternating runs; ratio = llvmpipe
+ms / valgus ms (goal >= 2).
+
+| run | map size | valgus ms | llvmpipe ms | ratio | PSNR dB |
+|---|---|---|---|---|---|
+$gl_rows
 
 Embree 3 alone on this CPU, the same Embree scenes, no shading (\`bench/embree_rays\`), Mrays/s:
 camera rays through pixel centres as coherent streams per 16 x 16 tile (as the ray tracer sends them),

@@ -13,13 +13,8 @@
 # (default 3), BENCH_SCALING=0 skips the scaling runs.
 # Exit status 1 when a program failed or an agreement is below 40 dB.
 set -euo pipefail
-
-[[ $# -eq 1 && -d "$1" ]] || { echo "usage: bench/run.sh BUILD_FOLDER" >&2; exit 2; }
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-BUILD=$(cd "$1" && pwd)
-VALGUS=$BUILD/valgus
-GL_REFERENCE=$BUILD/bench/gl_reference
-COMPARE=$BUILD/bench/compare_png
+source "$(dirname "$0")/bench_lib.sh"
+bench_start run.sh "$@"
 MAKE_MESHES=$BUILD/bench/make_meshes
 REPEAT=${BENCH_REPEAT:-10}
 ROUNDS=${BENCH_ROUNDS:-3}
@@ -29,12 +24,9 @@ OUT=$BUILD/bench-out        # images and logs of this run
 SCENES=(bunny-phong dense-gouraud overdraw-phong tiny-triangles many-objects)
 TRIANGLE_STEPS=(10000 30000 100000 300000 1000000 2000000 4000000)
 RESOLUTIONS=(640x480 1280x720 1920x1080 2560x1440 3840x2160)
-for tool in "$GL_REFERENCE" "$COMPARE" "$MAKE_MESHES"; do
-  [[ -x $tool ]] || { echo "run.sh: $tool is missing: configure with -DVALGUS_BENCH=ON and build" >&2; exit 1; }
-done
+require_tools "$GL_REFERENCE" "$COMPARE" "$MAKE_MESHES"
 mkdir -p "$MESHES" "$OUT"
 failures=0
-load_before=$(cut -d' ' -f1-3 /proc/loadavg)  # before this run adds its own load
 
 # --- meshes ------------------------------------------------------------------
 # Written once per build folder (the generator renames complete files into
@@ -51,18 +43,6 @@ for n in 196 484 784 "${TRIANGLE_STEPS[@]}"; do mesh "torus-$n.ply" torus "$n"; 
 ln -sfn "$MESHES" "$ROOT/bench/scenes/generated"
 
 # --- helpers -----------------------------------------------------------------
-# json_field LINE KEY: the value of KEY in a one-line JSON object ("" if absent).
-json_field() {
-  local line=$1 key=$2
-  if [[ $line =~ \"$key\":\"([^\"]*)\" ]] || [[ $line =~ \"$key\":([^,\}]*) ]]; then
-    echo "${BASH_REMATCH[1]}"
-  fi
-}
-median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{v[NR] = $1} END {
-  if (NR == 0) print ""; else if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-fmt() { [[ -n $1 ]] && printf "%.${2:-1}f" "$1" || printf "n/a"; }
-db() { [[ $1 == inf ]] && printf "inf" || fmt "$1" 1; }
-ratio() { [[ -n $1 && -n $2 ]] && awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }' || printf "n/a"; }
 
 # run_one WHO THREADS SCENE IMAGE [--width W --height H]: one run, prints its
 # stats line (empty on failure; stderr kept in $OUT/*.log).
@@ -213,7 +193,7 @@ Written by \`bench/run.sh\` (\`make bench\`); how to read it: docs/performance.m
 
 - Date: $date; commit $commit
 - CPU: $cpu, $(nproc) logical cores; load average before the run: $load_before, at the end: $(cut -d' ' -f1-3 /proc/loadavg)
-$(awk -v l="${load_before%% *}" 'BEGIN { if (l > 0.5) print "- **The machine was busy before the run (1-minute load " l "): these timings are not quotable; rerun on an idle machine.**" }')
+$(busy_note)
 - Reference: ${renderer:-llvmpipe (no run succeeded)}, $(gl_version=$(dpkg-query -W -f='${Version}' libgl1-mesa-dri 2>/dev/null) && echo "Mesa $gl_version" || echo "Mesa version unknown")
 - Each cell: median over $ROUNDS alternating runs of each program's median of $REPEAT timed frames.
   ratio = llvmpipe ms / valgus ms (how many times faster valgus is; the goal is >= 2).

@@ -98,4 +98,21 @@ int cube_face(const glm::vec3& d) {
   return d.z >= 0 ? 4 : 5;
 }
 
+int maps_for(const Light& light) {
+  return light.type == LightType::directional || (light.type == LightType::spot && light.cutoff_deg <= kWidestSpotDeg)
+             ? 1
+             : 6;
+}
+
+std::vector<LightProjection> light_projections(const Light& light, const Box& visible, const Box& bounds, int size) {
+  if (light.type == LightType::directional) return {directional_projection(light.direction, visible, bounds, size)};
+  if (maps_for(light) == 1) {
+    const glm::vec3 up = std::abs(light.direction.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    return {perspective_projection(light.position, light.direction, up, std::tan(glm::radians(light.cutoff_deg)),
+                                   bounds, size)};
+  }
+  const auto cube = cube_projections(light.position, bounds, size);
+  return {cube.begin(), cube.end()};
+}
+
 }  // namespace valgus::raster

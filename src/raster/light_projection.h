@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <vector>
 
 namespace valgus::raster {
 
@@ -48,5 +49,16 @@ LightProjection perspective_projection(const glm::vec3& position, const glm::vec
 std::array<LightProjection, 6> cube_projections(const glm::vec3& position, const Box& scene, int size);
 // The face whose axis is the major axis of d (OpenGL's selection rule).
 int cube_face(const glm::vec3& d);
+
+// A spot's cone half-angle above which one perspective map would be too
+// stretched at its rim (tan 60 = 1.7 times the cube face's): a cube instead.
+inline constexpr float kWidestSpotDeg = 60;
+
+// The number of maps `light` needs: 1 (orthographic or perspective) or 6 (a cube).
+int maps_for(const Light& light);
+// Its maps' projections: a directional light's fitted to `visible` across
+// it, a narrow spot's perspective over its cone, else a cube; `bounds`: the
+// whole scene's.
+std::vector<LightProjection> light_projections(const Light& light, const Box& visible, const Box& bounds, int size);
 
 }  // namespace valgus::raster

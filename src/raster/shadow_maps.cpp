@@ -23,13 +23,6 @@ struct LightMaps {
 
 }  // namespace
 
-// The number of maps light `light` needs: 1 (orthographic or perspective) or 6 (a cube).
-int maps_for(const Light& light) {
-  return light.type == LightType::directional || (light.type == LightType::spot && light.cutoff_deg <= kWidestSpotDeg)
-             ? 1
-             : 6;
-}
-
 int shadow_map_count(const std::vector<Light>& lights, bool all_shadows) {
   int count = 0;
   for (const Light& l : lights)
@@ -126,17 +119,7 @@ int ShadowMaps::update(const Scene& scene) {
       maps = {};
       continue;
     }
-    std::vector<LightProjection> projections;
-    if (light.type == LightType::directional) {
-      projections = {directional_projection(light.direction, visible, bounds, m.size)};
-    } else if (maps_for(light) == 1) {
-      const glm::vec3 up = std::abs(light.direction.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-      projections = {perspective_projection(light.position, light.direction, up,
-                                            std::tan(glm::radians(light.cutoff_deg)), bounds, m.size)};
-    } else {
-      const auto cube = cube_projections(light.position, bounds, m.size);
-      projections.assign(cube.begin(), cube.end());
-    }
+    std::vector<LightProjection> projections = light_projections(light, visible, bounds, m.size);
     const bool same_view =
         projections.size() == maps.projections.size() &&
         std::equal(projections.begin(), projections.end(), maps.projections.begin(),

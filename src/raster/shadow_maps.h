@@ -18,9 +18,6 @@
 
 namespace valgus::raster {
 
-// A spot's cone half-angle above which one perspective map would be too
-// stretched at its rim (tan 60 = 1.7 times the cube face's): a cube instead.
-inline constexpr float kWidestSpotDeg = 60;
 // The bias, in texels of the map at the point (docs/design.md).
 inline constexpr float kConstantBias = 1.0f, kSlopeBias = 3.0f, kMaxSlope = 8.0f;
 

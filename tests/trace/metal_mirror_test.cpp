@@ -28,19 +28,11 @@ const glm::vec3 kEmission(0.5f, 0.8f, 1.0f);
 Image render_plane(const Material& metal) {
   Scene s;
   s.width = s.height = kSize;
-  s.camera.eye = {0, 0, 3};
-  s.camera.target = {0, 0, 0};
-  s.camera.fov_y_deg = 60;
-  s.camera.far = 100;
-  Mesh plane, sky;
-  plane.positions = {{-50, -50, 0}, {50, -50, 0}, {50, 50, 0}, {-50, 50, 0}};
-  plane.normals.assign(4, {0, 0, 1});
-  plane.triangles = {{0, 1, 2}, {0, 2, 3}};
-  sky.positions = {{-50, -50, 5}, {50, -50, 5}, {50, 50, 5}, {-50, 50, 5}};
-  sky.normals.assign(4, {0, 0, -1});
-  sky.triangles = {{0, 2, 1}, {0, 3, 2}};  // counter-clockwise seen from below
-  testing::add_object(s, plane, testing::add_material(s, metal));
-  testing::add_object(s, sky, testing::add_material(s, testing::emitting(kEmission)));
+  // Looking down -z at the plane's centre from 3 above it.
+  s.camera.eye = {0, 0, 3}, s.camera.target = {0, 0, 0}, s.camera.fov_y_deg = 60, s.camera.far = 100;
+  testing::add_object(s, testing::square(50, 0), testing::add_material(s, metal));
+  // Facing the plane, below it: what the plane reflects.
+  testing::add_object(s, testing::square(50, 5, true), testing::add_material(s, testing::emitting(kEmission)));
   Image image;
   RayTracer(TraceOptions{}).render(s, image);
   return image;

@@ -56,6 +56,16 @@ inline Mesh box(glm::vec3 lo, glm::vec3 hi) {
   return m;
 }
 
+// The square [-h, h]^2 in the plane z, counter-clockwise seen from +z
+// (its normal +z), or from -z when facing_down.
+inline Mesh square(float h, float z, bool facing_down = false) {
+  Mesh m;
+  m.positions = {{-h, -h, z}, {h, -h, z}, {h, h, z}, {-h, h, z}};
+  m.normals.assign(4, {0, 0, facing_down ? -1.0f : 1.0f});
+  m.triangles = facing_down ? std::vector<glm::uvec3>{{0, 2, 1}, {0, 3, 2}} : std::vector<glm::uvec3>{{0, 1, 2}, {0, 2, 3}};
+  return m;
+}
+
 inline std::uint32_t add_object(Scene& s, Mesh mesh, std::uint32_t material, const glm::mat4& model = glm::mat4(1)) {
   s.meshes.push_back(std::move(mesh));
   Object o;
