@@ -152,8 +152,8 @@ if(VALGUS_TESTS)
   file(GLOB_RECURSE VALGUS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   # tests/install/ is a separate project built against the installed package.
   list(FILTER VALGUS_TEST_SOURCES EXCLUDE REGEX "/tests/install/")
-  # The viewer's controls are plain code, tested without a window.
-  add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp)
+  # The viewer's controls and the progress bar are plain code, tested without a window or a render.
+  add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp src/app/progress_bar.cpp)
   target_include_directories(valgus_tests PRIVATE src tests)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

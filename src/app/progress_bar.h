@@ -10,7 +10,9 @@ namespace valgus::app {
 
 class ProgressBar {
  public:
-  explicit ProgressBar(bool enabled);
+  // fd: where to draw (stderr; tests give a pseudo-terminal or a pipe);
+  // delay: how long a render must have run before the bar shows.
+  explicit ProgressBar(bool enabled, int fd = 2, std::chrono::milliseconds delay = std::chrono::seconds(1));
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -22,6 +24,8 @@ class ProgressBar {
   void update(double fraction);
 
   bool enabled_;
+  int fd_;
+  std::chrono::milliseconds delay_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
