@@ -4,7 +4,10 @@
 // shading, is rendered by both; the rasterizer's image is the reference
 // and the ray-traced one must match it to >= 45 dB PSNR on the 8-bit sRGB
 // codes a PNG would hold (issue 12). Only silhouette pixels within the
-// rasterizer's 1/256-pixel vertex snapping of an edge may differ.
+// rasterizer's 1/256-pixel vertex snapping of an edge may differ. The
+// examples in examples/npr/ are compared too, with their non-photorealistic
+// styles (the rasterizer's alone) set back to the reflection model, except
+// a scene seen through an orthographic camera (the rasterizer's alone too).
 #include <valgus/image.h>
 #include <valgus/render.h>
 #include <valgus/scene_io.h>
@@ -31,22 +34,26 @@ double psnr_8bit(const Image& a, const Image& b) {
 
 TEST(TraceMatchesRaster, EveryExampleInPhongMode) {
   int examples = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(VALGUS_SOURCE_DIR) + "/examples")) {
-    if (entry.path().extension() != ".json") continue;
-    ++examples;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(VALGUS_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".json" || entry.path().parent_path().filename() == "python") continue;
     Scene scene = load_scene(entry.path().string());
-    // Phong everywhere; no shadows, mirrors or glass, which the rasterizer lacks.
-    for (Object& o : scene.objects) o.shading = ShadingMode::phong;
+    if (scene.camera.orthographic) continue;
+    ++examples;
+    // Phong everywhere; no shadows, and no secondary rays (mirrors, glass,
+    // metals of roughness 0), which the rasterizer lacks.
+    for (Object& o : scene.objects) o.shading = ShadingMode::phong, o.outline = {};
     for (Light& l : scene.lights) l.shadows = false;
-    for (Material& m : scene.materials) m.mirror = glm::vec3(0), m.transmission = 0;
+    for (Material& m : scene.materials) m.npr = {};
     const Image raster = render(scene);
     Image ray;
-    RayTracer(TraceOptions{}).render(scene, ray);
+    TraceOptions options;
+    options.max_depth = 0;
+    RayTracer(options).render(scene, ray);
     const double db = psnr_8bit(raster, ray);
     std::printf("%-20s %.1f dB\n", entry.path().filename().c_str(), db);
     EXPECT_GE(db, 45.0) << entry.path();
   }
-  EXPECT_GE(examples, 9);
+  EXPECT_GE(examples, 17);
 }
 
 }  // namespace
