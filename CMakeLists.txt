@@ -71,11 +71,11 @@ add_custom_command(OUTPUT ${VALGUS_EMBEDDED_DATA}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   DEPENDS ${VALGUS_DATA_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_data.cmake
   COMMENT "Compiling data/ into the library")
-# Compiled once into libvalgus.a and, with VALGUS_SHARED, also libvalgus.so
-# (docs/design.md, "Installing"). The objects are position-independent, as
-# the Python module (a shared object that links them) needs, so the shared
-# library costs no second compile.
-option(VALGUS_SHARED "Also build the shared libvalgus.so" OFF)
+# Compiled once into libvalgus.a and (VALGUS_SHARED, on by default) also
+# libvalgus.so (docs/design.md, "Installing"). The objects are
+# position-independent, as the Python module (a shared object that links
+# them) needs, so the shared library costs one link, no second compile.
+option(VALGUS_SHARED "Also build the shared libvalgus.so" ON)
 add_library(valgus_objects OBJECT ${VALGUS_SOURCES} ${VALGUS_EMBEDDED_DATA})
 set_target_properties(valgus_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(valgus STATIC $<TARGET_OBJECTS:valgus_objects>)
@@ -142,6 +142,7 @@ foreach(file ${VALGUS_PYTHON_FILES})
   get_filename_component(name ${file} NAME)
   configure_file(${file} ${CMAKE_BINARY_DIR}/python/valgus/${name} COPYONLY)
 endforeach()
+include(cmake/python_install.cmake)
 
 option(VALGUS_TESTS "Build the tests" ON)
 if(VALGUS_TESTS)
@@ -151,8 +152,8 @@ if(VALGUS_TESTS)
   file(GLOB_RECURSE VALGUS_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   # tests/install/ is a separate project built against the installed package.
   list(FILTER VALGUS_TEST_SOURCES EXCLUDE REGEX "/tests/install/")
-  # The viewer's controls are plain code, tested without a window.
-  add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp)
+  # The viewer's controls and the progress bar are plain code, tested without a window or a render.
+  add_executable(valgus_tests ${VALGUS_TEST_SOURCES} src/app/view_controls.cpp src/app/progress_bar.cpp)
   target_include_directories(valgus_tests PRIVATE src tests)
   target_compile_definitions(valgus_tests PRIVATE
     VALGUS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -161,7 +162,7 @@ if(VALGUS_TESTS)
   # The installed package, used from outside the tree (tests/install/).
   add_test(NAME InstalledPackage.CMakeAndPkgConfig
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check-install.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_CURRENT_SOURCE_DIR})
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${Python3_EXECUTABLE})
   if(VALGUS_SANITIZERS)
     # An instrumented library links only into a program built the same way.
     string(JOIN " " VALGUS_SANITIZER_FLAGS ${VALGUS_SANITIZERS})

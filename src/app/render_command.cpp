@@ -45,6 +45,8 @@ struct RenderArgs {
   std::string output;
   int width = 0, height = 0;
   int threads = 0;
+  int msaa = 0, ssaa = 0;  // 0: the scene's (image.msaa, image.ssaa)
+  bool centroid = false;   // or the scene's image.centroid
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
@@ -138,6 +140,9 @@ Scene load_input(const RenderArgs& args, const LoadOptions& options) {
   }
   if (args.width) scene.width = args.width;
   if (args.height) scene.height = args.height;
+  if (args.msaa) scene.msaa = args.msaa;
+  if (args.ssaa) scene.ssaa = args.ssaa;
+  if (args.centroid) scene.centroid = true;
   apply_camera_overrides(scene.camera, view);
   return scene;
 }
@@ -167,9 +172,13 @@ void display(const RenderArgs& args, Image& image) {
 // writer's planar copy for EXR, 8-bit codes for PNG and PPM (docs/robustness.md).
 constexpr double kExrBytesPerPixel = 24, kSrgbBytesPerPixel = 8;
 
+// Supersampling renders N x N times the pixels as linear floats first.
+constexpr double kSupersampleBytesPerPixel = 12;
+
 void check_image_memory(const std::string& output, const Scene& scene, bool linear, const LoadOptions& options) {
-  const double bytes = static_cast<double>(scene.width) * scene.height *
-                       (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel);
+  const double pixels = static_cast<double>(scene.width) * scene.height;
+  const double bytes = pixels * (linear ? kExrBytesPerPixel : kSrgbBytesPerPixel) +
+                       (scene.ssaa > 1 ? pixels * scene.ssaa * scene.ssaa * kSupersampleBytesPerPixel : 0.0);
   if (bytes > static_cast<double>(options.memory_limit())) {
     throw Error(output + ": a " + std::to_string(scene.width) + " x " + std::to_string(scene.height) +
                 (linear ? " float" : " 8-bit") + " image needs about " +
@@ -185,19 +194,15 @@ double peak_rss_mb() {
 }
 
 // The rasterizer's shadows: Embree occlusion rays or the rasterizer's own
-// shadow maps (--shadow-method), built here once per scene and handed to the
-// Renderer through RenderOptions (raster/ never includes trace/). Shadow
-// maps follow the camera (a directional light's map is fitted to the view):
-// update() again after it moves.
+// shadow maps (--shadow-method), handed to the Renderer through
+// RenderOptions (raster/ never includes trace/). update() before each frame:
+// both rebuild only what the scene's changes need (a moving camera refits
+// the maps of directional lights only).
 struct RasterShadows {
   std::unique_ptr<trace::EmbreeVisibility> rays;
   std::unique_ptr<raster::ShadowMaps> maps;
   const shading::LightVisibility* get() const {
     return rays ? static_cast<const shading::LightVisibility*>(rays.get()) : maps.get();
-  }
-  void update(const Scene& scene) {
-    if (rays) rays->update(scene);
-    if (maps) maps->update(scene);
   }
 };
 
@@ -220,54 +225,108 @@ RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const L
   } else {
     shadows.rays = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
   }
-  shadows.update(scene);
   return shadows;
 }
 
-// Each of `repeat` calls of frame() timed, in ms.
+// The process's CPU time so far (all threads, user + system), in ms.
+double cpu_ms() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+// Each of `repeat` calls of frame() timed, in ms; `cpu` gains their CPU time.
 template <typename Frame>
-std::vector<double> timed_frames(int repeat, Frame&& frame) {
+std::vector<double> timed_frames(int repeat, double& cpu, Frame&& frame) {
   std::vector<double> ms;
+  const double cpu_start = cpu_ms();
   for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  cpu += cpu_ms() - cpu_start;
   return ms;
 }
 
-template <typename Target>
-std::vector<double> render_frames(const RenderArgs& args, const LoadOptions& options, const Scene& scene,
-                                  const std::string& output, Target& image,
-                                  RenderStats& stats, RenderTimeout& timeout) {
-  const RasterShadows shadows = raster_shadows(args, scene, options);
-  Renderer renderer({args.threads, shadows.get()});
-  const std::vector<double> ms = timed_frames(args.repeat, [&] { renderer.render(scene, image, &stats); });
-  timeout.start_writing();
-  if constexpr (std::is_same_v<Target, Image>) {
-    display(args, image);
-    write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  } else {
-    write_image(output, image);
-  }
-  return ms;
-}
+// What builds are counted over a run (--stats-json): how often the Embree
+// scene was built and how many shadow maps were rendered.
+struct BuildCounts {
+  bool embree = false, maps = false;  // which of the two the run uses
+  int scene_builds = 0;
+  int shadow_maps = 0;
+};
 
-std::vector<double> trace_frames(const RenderArgs& args, const Scene& scene, const std::string& output,
-                                 TraceStats& stats, RenderTimeout& timeout) {
-  Image image;
-  std::vector<double> ms;
-  {
-    ProgressBar bar(!args.quiet);  // cleared before anything else is printed
-    RayTracer tracer({args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, bar.callback()});
-    ms = timed_frames(args.repeat, [&] { tracer.render(scene, image, &stats); });
+// The renderer of a run, made once and used for every frame of --frames
+// (and the one still otherwise), so that what it builds from the scene (the
+// ray tracer's Embree scene, the rasterizer's shadows) is built once and
+// kept while only the camera moves. The progress bar spans all frames.
+class FrameRenderer {
+ public:
+  FrameRenderer(const RenderArgs& args, const LoadOptions& options, const Scene& scene, bool linear, int frames)
+      : args_(args), linear_(linear), frames_(frames), bar_(!args.quiet && args.renderer == "ray") {
+    if (args.renderer == "ray") {
+      std::function<void(double)> progress;
+      if (auto bar = bar_.callback())
+        progress = [this, bar](double fraction) { bar((frames_done_ + fraction) / frames_); };
+      tracer_ = std::make_unique<RayTracer>(
+          TraceOptions{args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, progress});
+      builds_.embree = true;
+    } else {
+      shadows_ = raster_shadows(args, scene, options);
+      builds_.embree = shadows_.rays != nullptr;
+      builds_.maps = shadows_.maps != nullptr;
+      renderer_ = std::make_unique<Renderer>(RenderOptions{args.threads, shadows_.get()});
+    }
   }
-  timeout.start_writing();
-  display(args, image);
-  write_image(output, image, {args.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
-  return ms;
-}
+
+  // Renders `scene` --repeat times and writes the image to `output`; the times.
+  std::vector<double> render(const Scene& scene, const std::string& output, RenderTimeout& timeout) {
+    std::vector<double> ms;
+    if (tracer_) {
+      ms = timed_frames(args_.repeat, cpu_ms_, [&] {
+        tracer_->render(scene, image_, &rays_);
+        builds_.scene_builds += rays_.scene_builds;
+      });
+    } else {
+      if (shadows_.rays) builds_.scene_builds += shadows_.rays->update(scene) ? 1 : 0;
+      if (shadows_.maps) builds_.shadow_maps += shadows_.maps->update(scene);
+      ms = linear_ ? timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, image_, &stats_); })
+                   : timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, srgb_, &stats_); });
+    }
+    ++frames_done_;
+    timeout.start_writing();
+    if (tracer_ || linear_) {
+      display(args_, image_);
+      write_image(output, image_, {args_.exr_half ? ExrPrecision::half_float : ExrPrecision::full_float});
+    } else {
+      write_image(output, srgb_);
+    }
+    return ms;
+  }
+
+  const RenderStats& stats() const { return stats_; }
+  const TraceStats& rays() const { return rays_; }
+  const BuildCounts& builds() const { return builds_; }
+  double cpu_ms() const { return cpu_ms_; }  // of all timed frames
+
+ private:
+  const RenderArgs& args_;
+  bool linear_;
+  int frames_, frames_done_ = 0;
+  ProgressBar bar_;  // cleared before anything else is printed
+  std::unique_ptr<RayTracer> tracer_;
+  RasterShadows shadows_;
+  std::unique_ptr<Renderer> renderer_;
+  Image image_;
+  SrgbImage srgb_;
+  RenderStats stats_;
+  TraceStats rays_;
+  BuildCounts builds_;
+  double cpu_ms_ = 0;
+};
 
 void run(const RenderArgs& args) {
   const std::string stem = std::filesystem::path(args.input).stem().string();
@@ -297,34 +356,33 @@ void run(const RenderArgs& args) {
   RenderTimeout timeout(args.timeout_s);
   Scene scene = load_input(args, options);
   const bool ray = args.renderer == "ray";
+  if (ray && (args.msaa > 1 || args.ssaa > 1))
+    throw CLI::ValidationError("--msaa/--ssaa", "anti-aliasing the rasterizer; the ray tracer takes --spp");
   check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
-  RenderStats stats;
-  TraceStats rays;
-  std::vector<double> ms;
   if (ray && scene.camera.orthographic)
     throw Error(args.input + ": camera.projection: \"orthographic\" is for the rasterizer only (not --renderer ray)");
-  if (frames) {
-    // Each frame as a still: the same renderer, shadows, tone mapping and writer.
-    for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
-      if (ray) {
-        trace_frames(args, frame, path, rays, timeout);
-      } else if (linear) {
-        Image image;
-        render_frames(args, options, frame, path, image, stats, timeout);
-      } else {
-        SrgbImage image;
-        render_frames(args, options, frame, path, image, stats, timeout);
-      }
-    });
-  } else if (ray) {
-    ms = trace_frames(args, scene, output, rays, timeout);
-  } else if (linear) {
-    Image image;
-    ms = render_frames(args, options, scene, output, image, stats, timeout);
-  } else {
-    SrgbImage image;
-    ms = render_frames(args, options, scene, output, image, stats, timeout);
+  std::vector<double> ms;
+  RenderStats stats;
+  TraceStats rays;
+  BuildCounts builds;
+  double cpu = 0;
+  {
+    FrameRenderer renderer(args, options, scene, linear, frames ? range.last - range.first + 1 : 1);
+    if (frames) {
+      // Each frame as a still, through the same renderer: its Embree scene
+      // and shadow maps are built for the first frame and kept.
+      for_each_frame(scene, range, output, [&](const Scene& frame, const std::string& path) {
+        const std::vector<double> frame_ms = renderer.render(frame, path, timeout);
+        ms.insert(ms.end(), frame_ms.begin(), frame_ms.end());
+      });
+    } else {
+      ms = renderer.render(scene, output, timeout);
+    }
+    stats = renderer.stats();
+    rays = renderer.rays();
+    builds = renderer.builds();
+    cpu = renderer.cpu_ms();
   }
 
   if (to_stdout) {
@@ -360,7 +418,9 @@ void run(const RenderArgs& args) {
                                    {"triangles", stats.triangles_in},
                                    {"width", scene.width},
                                    {"height", scene.height},
-                                   {"peak_rss_mb", peak_rss_mb()}};
+                                   {"peak_rss_mb", peak_rss_mb()},
+                                   // CPU time per frame, all threads: what a frame costs on a busy machine
+                                   {"cpu_ms", cpu / static_cast<double>(n)}};
     if (ray) {
       std::uint64_t triangles = 0;
       for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
@@ -369,6 +429,9 @@ void run(const RenderArgs& args) {
       line["secondary_rays"] = rays.secondary_rays;
       line["shadow_rays"] = rays.shadow_rays;
     }
+    // Over the whole run (all frames of --frames): what was built for it.
+    if (builds.embree) line["scene_builds"] = builds.scene_builds;
+    if (builds.maps) line["shadow_maps_rendered"] = builds.shadow_maps;
     std::printf("%s\n", line.dump().c_str());
   }
 }
@@ -400,11 +463,23 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--width", args->width, "image width, overrides the scene (default: the scene's; 800 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--height", args->height, "image height, overrides the scene (default: the scene's; 600 for a model file)")->check(CLI::Range(1, 16384));
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--msaa", args->msaa,
+                  "rasterizer multisampling: 1, 2, 4, 8 or 16 standard sample positions per pixel, shaded once per "
+                  "pixel and triangle (default: the scene's image.msaa, else 1)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  cmd->add_flag("--centroid", args->centroid,
+                "with --msaa: shade a partly covered pixel at the mean of its covered samples (GLSL centroid), "
+                "not at the centre extrapolated");
+  cmd->add_option("--ssaa", args->ssaa,
+                  "rasterizer supersampling: N x N samples per pixel, each shaded, for reference renders "
+                  "(default: the scene's image.ssaa, else 1)")
+      ->check(CLI::Range(1, kMaxSupersampling));
   cmd->add_option("--repeat", args->repeat, "render N frames after loading once (default 1)")->check(CLI::Range(1, 100000));
-  cmd->add_flag("--stats-json", args->stats_json, "print one JSON line of frame timings");
+  cmd->add_flag("--stats-json", args->stats_json,
+                "print one JSON line of frame timings (with --frames: one time per frame, writing excluded)");
   cmd->add_flag("--exr-half", args->exr_half, "write EXR as 16-bit half floats (default 32-bit)");
   cmd->add_option("--timeout", args->timeout_s,
-                  "stop after S seconds of loading and rendering, without writing an image (exit status 3)")
+                  "stop after S seconds of loading and rendering, without writing an image (exit status 3; default: no limit)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--max-memory", args->max_memory,
                   "stop loading with an error when a file or the image would need more, e.g. 512M, 4G "
@@ -415,7 +490,7 @@ void add_render_command(CLI::App& app) {
                 "let model files name files outside their folder (glTF uri, OBJ mtllib, textures)");
   cmd->add_option("--frames", args->frames,
                   "render frames A to B (inclusive) of the animated camera, -o with %d or %04d (default <input>_%04d.png)")
-      ->excludes("--repeat")->excludes("--stats-json")->excludes("--timeout");
+      ->excludes("--repeat")->excludes("--timeout");
   cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing through Embree)")
       ->check(CLI::IsMember({"raster", "ray"}));
   cmd->add_option("--exposure", args->exposure, "exposure in EV: linear values times 2^EV before tone mapping (default 0)")

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <utility>
 
 namespace valgus {
 namespace {
@@ -124,24 +125,30 @@ std::uint64_t check_obj(const std::string& path, const std::string& text, const 
 
 }  // namespace
 
-std::uint64_t check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
-  const std::string text = read_file(path, options);
-  if (ext == ".obj") return check_obj(path, text, options);
+AssimpInput check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
+  std::string text = read_file(path, options);
+  if (ext == ".obj") {
+    const std::uint64_t bytes = check_obj(path, text, options);
+    return {std::move(text), bytes};
+  }
   std::uint32_t count = 0;
   if (text.size() >= 84) std::memcpy(&count, text.data() + 80, 4);  // little endian on every machine we build for
   // Binary when the size fits the count, as assimp decides (a binary
   // header may well start with "solid").
   if (ext == ".stl" && text.size() >= 84 && text.size() == 84 + 50ull * count) {
-    return check_estimate(path, count * kStlBytesPerTriangle, std::to_string(count) + " triangles", options);
+    const std::uint64_t bytes = check_estimate(path, count * kStlBytesPerTriangle, std::to_string(count) + " triangles", options);
+    return {std::move(text), bytes};
   }
   if (ext == ".stl") {
     double facets = 0;
     for (std::size_t at = text.find("facet"); at != std::string::npos; at = text.find("facet", at + 5)) ++facets;
-    return check_estimate(path, facets / 2 * kStlBytesPerTriangle,
-                          std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
+    const std::uint64_t bytes = check_estimate(path, facets / 2 * kStlBytesPerTriangle,
+                                               std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
+    return {std::move(text), bytes};
   }
-  return check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()),
-                        options);
+  const std::uint64_t bytes =
+      check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()), options);
+  return {std::move(text), bytes};
 }
 
 }  // namespace valgus

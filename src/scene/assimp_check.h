@@ -13,8 +13,11 @@ namespace valgus {
 
 // `ext`: the lower-case extension with its dot. Throws valgus::Error
 // "path: ..." for a reference leaving the file's folder (file_access.h) or
-// when importing would need more than options.memory_limit(). Returns the
-// estimate of what importing will need (the file's textures get the rest).
-std::uint64_t check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options);
+// when importing would need more than options.memory_limit().
+struct AssimpInput {
+  std::string text;               // the file's bytes (the OBJ smoothing-group scan reads them again)
+  std::uint64_t geometry_bytes;  // the estimate of what importing needs (the file's textures get the rest)
+};
+AssimpInput check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options);
 
 }  // namespace valgus

@@ -150,6 +150,29 @@ BadInput bad_scene(const std::string& name, const std::string& json, std::vector
   return {name, {{"scene.json", json}}, "scene.json", std::move(fragments)};
 }
 
+// tests/data/cli/square.gltf with TEXCOORD_0 (a second buffer, a data URI
+// holding the 4 UVs (0,1) (1,1) (1,0) (0,0) as float32) and a material "Tiles"
+// whose baseColorTexture reads `texcoord` from image `image` (its JSON).
+std::string textured_gltf(const std::string& image, int texcoord = 0, const std::string& top = "") {
+  std::string g = fixture("square.gltf");
+  g = replaced(g, R"("attributes": {"POSITION": 0}, "indices": 1})",
+               R"("attributes": {"POSITION": 0, "TEXCOORD_0": 2}, "indices": 1, "material": 0})");
+  g = replaced(g, R"("byteLength": 60}])",
+               R"("byteLength": 60}, {"byteLength": 32, "uri": "data:application/octet-stream;base64,)"
+               R"(AAAAAAAAgD8AAIA/AACAPwAAgD8AAAAAAAAAAAAAAAA="}])");
+  g = replaced(g, R"("byteLength": 12, "target": 34963})",
+               R"("byteLength": 12, "target": 34963}, {"buffer": 1, "byteLength": 32})");
+  g = replaced(g, R"("type": "SCALAR"})", R"("type": "SCALAR"}, {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"})");
+  return replaced(g, R"("asset": {"version": "2.0"},)",
+                  R"("asset": {"version": "2.0"},)" + top + R"( "images": [)" + image +
+                      R"(], "textures": [{"source": 0}], "materials": [{"name": "Tiles", "pbrMetallicRoughness": )"
+                      R"({"baseColorTexture": {"index": 0, "texCoord": )" + std::to_string(texcoord) + "}}}],");
+}
+
+// A valid 2 x 2 RGB PNG (red, green; blue, white) as a data URI.
+const std::string kPngUri =
+    R"({"uri": "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAIAAAD91JpzAAAAEklEQVR4nGP4z8DAAMIM/4EAAB/uBfsL2WiLAAAAAElFTkSuQmCC"})";
+
 BadInput bad_mesh(const std::string& name, const std::string& file, const std::string& bytes,
                   std::vector<std::string> fragments) {
   return {name, {{file, bytes}}, file, std::move(fragments)};
@@ -258,6 +281,13 @@ std::vector<BadInput> bad_inputs() {
                 {"scene.json: image.height: must be an integer from 1 to 16384, got 100000"}),
       bad_scene("WidthBeyondInt", scene(R"("image": {"width": 10000000000})"),
                 {"scene.json: image.width: must be an integer from 1 to 16384"}),
+      // Anti-aliasing: only the standard sample counts; N x N up to 16.
+      bad_scene("MsaaThree", scene(R"("image": {"msaa": 3})"),
+                {"scene.json: image.msaa: must be 1, 2, 4, 8 or 16 samples, got 3"}),
+      bad_scene("MsaaBeyondInt", scene(R"("image": {"msaa": 4294967300})"),
+                {"scene.json: image.msaa: must be 1, 2, 4, 8 or 16 samples, got 4294967300"}),
+      bad_scene("SsaaZero", scene(R"("image": {"ssaa": 0})"),
+                {"scene.json: image.ssaa: must be an integer from 1 to 16, got 0"}),
       // Zero-length direction vectors.
       bad_scene("DirectionalZeroDirection", with_light(R"({"type": "directional", "direction": [0, 0, 0]})"),
                 {"scene.json: lights[0].direction: zero-length direction vector"}),
@@ -377,6 +407,30 @@ std::vector<BadInput> bad_inputs() {
        "s.gltf",
        {"s.gltf: bufferViews[1]"}},
       {"GltfMissingBuffer", {{"s.gltf", gltf}}, "s.gltf", {"s.gltf: buffers[0].uri: ", "no such file"}},
+      // Textures: one line naming the material and the image file.
+      {"GltfTextureFileMissing",
+       {{"t.gltf", textured_gltf(R"({"uri": "tiles.png"})")}, {"square.bin", bin}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\"", "baseColorTexture", "tiles.png: no such file"}},
+      {"GltfTextureFileCorrupt",
+       {{"t.gltf", textured_gltf(R"({"uri": "tiles.png"})")}, {"square.bin", bin},
+        {"tiles.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0", 18)}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\"", "tiles.png: corrupt PNG"}},
+      {"GltfTextureNotAnImage",
+       {{"t.gltf", textured_gltf(R"({"uri": "tiles.png"})")}, {"square.bin", bin}, {"tiles.png", "just text\n"}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\"", "tiles.png: not a PNG or JPEG image"}},
+      {"GltfTexcoordTheMeshLacks",
+       {{"t.gltf", textured_gltf(kPngUri, 1)}, {"square.bin", bin}},
+       "t.gltf",
+       {"t.gltf: material \"Tiles\": its baseColor texture reads TEXCOORD_1, which the mesh does not have"}},
+      {"GltfBasisuRequired",
+       {{"t.gltf", textured_gltf(kPngUri, 0, R"( "extensionsUsed": ["KHR_texture_basisu"], )"
+                                             R"("extensionsRequired": ["KHR_texture_basisu"],)")},
+        {"square.bin", bin}},
+       "t.gltf",
+       {"t.gltf: extensionsRequired[0]", "KHR_texture_basisu", "is not supported"}},
       bad_mesh("GlbBinChunkShorterThanBuffer", "s.glb", replaced(glb, R"("byteLength":60})", R"("byteLength":64})"),
                {"s.glb: buffers[0]: byteLength is 64"}),
   };
@@ -515,7 +569,12 @@ INSTANTIATE_TEST_SUITE_P(AppRender, AppRenderMisuse,
                                            Misuse{"ShadowMapSizeOverCap", "scene.json --shadow-map-size 8193",
                                                   "--shadow-map-size"},
                                            Misuse{"RayTracedFrames", "scene.json --renderer ray --frames 0:1",
-                                                  "--frames"}),
+                                                  "--frames"},
+                                           Misuse{"MsaaThree", "scene.json --msaa 3", "--msaa"},
+                                           Misuse{"MsaaZero", "scene.json --msaa 0", "--msaa"},
+                                           Misuse{"SsaaZero", "scene.json --ssaa 0", "--ssaa"},
+                                           Misuse{"SsaaOverCap", "scene.json --ssaa 17", "--ssaa"},
+                                           Misuse{"MsaaRayTraced", "scene.json --renderer ray --msaa 4", "--spp"}),
                          [](const auto& info) { return info.param.name; });
 
 TEST(AppRenderMisuseOutput, OutputFlagWithoutValue) {
