@@ -7,10 +7,9 @@
 #include "app/commands.h"
 #include "app/frame_range.h"
 #include "app/progress_bar.h"
+#include "app/raster_shadows.h"
 #include "app/render_timeout.h"
 #include "io/input_file.h"
-#include "raster/shadow_maps.h"
-#include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -184,41 +183,6 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-// The rasterizer's shadows: Embree occlusion rays or the rasterizer's own
-// shadow maps (--shadow-method), handed to the Renderer through
-// RenderOptions (raster/ never includes trace/). update() before each frame:
-// both rebuild only what the scene's changes need (a moving camera refits
-// the maps of directional lights only).
-struct RasterShadows {
-  std::unique_ptr<trace::EmbreeVisibility> rays;
-  std::unique_ptr<raster::ShadowMaps> maps;
-  const shading::LightVisibility* get() const {
-    return rays ? static_cast<const shading::LightVisibility*>(rays.get()) : maps.get();
-  }
-};
-
-RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const LoadOptions& options) {
-  bool any = args.shadows;
-  for (const Light& l : scene.lights) any |= l.shadows;
-  RasterShadows shadows;
-  if (!any) return shadows;
-  const bool map = args.shadow_method.empty() ? scene.shadow_method == ShadowMethod::map : args.shadow_method == "map";
-  const int size = args.shadow_map_size ? args.shadow_map_size : scene.shadow_map_size;
-  if (map) {
-    // Float depths: 4 bytes a texel, each map held for the whole frame.
-    const double bytes = 4.0 * size * size * raster::shadow_map_count(scene.lights, args.shadows);
-    if (bytes > static_cast<double>(options.memory_limit()))
-      throw Error("--shadow-map-size: " + std::to_string(raster::shadow_map_count(scene.lights, args.shadows)) +
-                  " shadow maps of " + std::to_string(size) + " x " + std::to_string(size) + " need about " +
-                  format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
-                  format_bytes(options.memory_limit()) + " (--max-memory)");
-    shadows.maps = std::make_unique<raster::ShadowMaps>(args.shadows, size, args.threads);
-  } else {
-    shadows.rays = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
-  }
-  return shadows;
-}
-
 // Each of `repeat` calls of frame() timed, in ms.
 template <typename Frame>
 std::vector<double> timed_frames(int repeat, Frame&& frame) {
@@ -256,7 +220,8 @@ class FrameRenderer {
           TraceOptions{args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, progress});
       builds_.embree = true;
     } else {
-      shadows_ = raster_shadows(args, scene, options);
+      shadows_ = raster_shadows({args.shadows, args.shadow_method, args.shadow_map_size, args.shadow_samples, args.threads},
+                                scene, options);
       builds_.embree = shadows_.rays != nullptr;
       builds_.maps = shadows_.maps != nullptr;
       renderer_ = std::make_unique<Renderer>(RenderOptions{args.threads, shadows_.get()});
@@ -272,8 +237,9 @@ class FrameRenderer {
         builds_.scene_builds += rays_.scene_builds;
       });
     } else {
-      if (shadows_.rays) builds_.scene_builds += shadows_.rays->update(scene) ? 1 : 0;
-      if (shadows_.maps) builds_.shadow_maps += shadows_.maps->update(scene);
+      const auto [scene_builds, maps] = shadows_.update(scene);
+      builds_.scene_builds += scene_builds;
+      builds_.shadow_maps += maps;
       ms = linear_ ? timed_frames(args_.repeat, [&] { renderer_->render(scene, image_, &stats_); })
                    : timed_frames(args_.repeat, [&] { renderer_->render(scene, srgb_, &stats_); });
     }

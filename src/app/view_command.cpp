@@ -12,8 +12,11 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("input", args->input, "scene or mesh file")->required();
   cmd->add_option("--screenshot", args->screenshot, "file the P key writes (default <input stem>-view.png)");
   cmd->add_option("--threads", args->threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing; H toggles shadows)")
+  cmd->add_option("--renderer", args->renderer, "raster (default) or ray (Whitted ray tracing, refined while the camera is still)")
       ->check(CLI::IsMember({"raster", "ray"}));
+  cmd->add_option("--spp", args->spp,
+                  "ray: progressive passes of 1, 4, 16, ... stratified samples per pixel, ending at this many (default 16)")
+      ->check(CLI::Range(1, 4096));
   cmd->callback([args] { run_viewer(*args); });
 }
 

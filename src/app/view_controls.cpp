@@ -61,6 +61,14 @@ std::optional<ReflectionModel> next_model(std::optional<ReflectionModel> model) 
   return std::nullopt;
 }
 
+std::optional<bool> next_outlines(std::optional<bool> outlines) {
+  if (!outlines) return true;
+  if (*outlines) return false;
+  return std::nullopt;
+}
+
+int next_pass_spp(int shown, int most) { return shown <= 0 ? 1 : std::min(shown * 4, most); }
+
 ViewScene::ViewScene(Scene file)
     : shown_(std::move(file)),
       file_camera_(shown_.camera),
@@ -72,6 +80,14 @@ void ViewScene::apply(const ViewSettings& settings) {
   shown_.objects = file_objects_;
   if (settings.shading)
     for (Object& o : shown_.objects) o.shading = *settings.shading;
+  if (settings.outlines) {
+    for (Object& o : shown_.objects) {
+      o.outline.enabled = *settings.outlines;
+      // The outline pass needs the mesh's edges: built once, kept.
+      Mesh& mesh = shown_.meshes[o.mesh];
+      if (o.outline.enabled && mesh.edges.empty()) compute_edge_adjacency(mesh);
+    }
+  }
   shown_.materials = file_materials_;
   if (settings.model)
     for (Material& m : shown_.materials) m.model = *settings.model;

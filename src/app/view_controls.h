@@ -27,12 +27,21 @@ struct ViewSettings {
   std::optional<ShadingMode> shading;
   std::optional<ReflectionModel> model;
   std::vector<bool> light_off;  // by index into the file's lights; missing: on
+  // Outlines of every object on (each object's own style, else the default
+  // one) or off.
+  std::optional<bool> outlines;
 };
 
 // file -> flat -> gouraud -> phong -> file.
 std::optional<ShadingMode> next_shading(std::optional<ShadingMode> mode);
 // file -> phong -> blinn-phong -> file.
 std::optional<ReflectionModel> next_model(std::optional<ReflectionModel> model);
+// file -> on -> off -> file.
+std::optional<bool> next_outlines(std::optional<bool> outlines);
+
+// Samples per pixel of the next progressive pass of the ray tracer after a
+// pass of `shown` (0: none yet): 1, 4, 16, ... times 4, ending at `most`.
+int next_pass_spp(int shown, int most);
 
 // The scene as loaded, and the one shown: the shown scene shares nothing
 // big with a copy (the meshes are moved in once); apply() rebuilds only the

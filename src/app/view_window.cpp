@@ -2,13 +2,14 @@
 //
 // The loop renders only when something changed (camera, settings, size, a
 // reload) and otherwise sleeps in SDL_WaitEventTimeout, waking every
-// kPollMs to poll the watched files. A progressive renderer (ray or path
-// tracing) fits the same loop: while the camera is still it keeps `dirty`
-// set and adds one pass of samples per iteration (wait timeout 0), and any
-// camera or scene change restarts the accumulation; this rasterizer finishes
-// a frame in one pass.
+// kPollMs to poll the watched files. The ray tracer is progressive: while
+// the camera is still it keeps `dirty_` set and renders the next pass (1, 4,
+// 16, ... samples per pixel up to --spp; wait timeout 0 in between, so input
+// is handled after every pass), and any camera, setting, size or scene change
+// restarts at one sample. The rasterizer finishes a frame in one pass.
 #include "app/view_window.h"
 
+#include "app/raster_shadows.h"
 #include "app/view_controls.h"
 #include "app/view_overlay.h"
 #include "app/view_watch.h"
@@ -61,7 +62,7 @@ nlohmann::json camera_json(const Camera& c) {
 
 class Viewer {
  public:
-  explicit Viewer(const ViewArgs& args) : args_(args), renderer_({args.threads}) {
+  explicit Viewer(const ViewArgs& args) : args_(args) {
     screenshot_ = args.screenshot.empty() ? std::filesystem::path(args.input).stem().string() + "-view.png"
                                           : args.screenshot;
     image_format(screenshot_);  // a bad extension is misuse, found before any window
@@ -104,10 +105,19 @@ class Viewer {
 
   void run() {
     for (bool running = true; running;) {
-      if (dirty_ && scene_) draw();
+      if (dirty_ && scene_) {
+        try {
+          draw();
+        } catch (const Error& e) {  // e.g. shadow maps over the memory limit: shown, not fatal
+          error_ = e.what();
+          dirty_ = false;
+          present_ = true;
+        }
+      }
       if (present_) show();
       SDL_Event event;
-      if (SDL_WaitEventTimeout(&event, kPollMs)) {
+      // A progressive pass to come: only look at the events between passes.
+      if (SDL_WaitEventTimeout(&event, dirty_ && scene_ ? 0 : kPollMs)) {
         do running = handle(event) && running;
         while (SDL_PollEvent(&event));
       }
@@ -141,7 +151,7 @@ class Viewer {
       if (width_) scene_->set_size(width_, height_);
       scene_->apply(settings_);
       error_.clear();
-      dirty_ = true;
+      restart();
     } catch (const Error& e) {
       error_ = e.what();
     } catch (const std::exception& e) {
@@ -153,31 +163,48 @@ class Viewer {
   void resized() {
     SDL_GetRendererOutputSize(sdl_renderer_, &width_, &height_);
     if (scene_) scene_->set_size(width_, height_);
-    dirty_ = true;
+    restart();
   }
 
   bool ray() const { return args_.renderer == "ray"; }
 
+  // Something shown changed: the next frame starts over (the ray tracer at
+  // one sample per pixel, the rasterizer's shadows rebuilt for the lights).
+  void restart() {
+    dirty_ = true;
+    pass_spp_ = 0;
+    renderer_.reset();
+  }
+
   void draw() {
     const auto start = std::chrono::steady_clock::now();
+    const Scene& scene = scene_->shown();
     if (ray()) {
-      if (!tracer_) {
-        TraceOptions options;
-        options.threads = args_.threads;
-        options.all_shadows = shadows_;
-        tracer_ = std::make_unique<RayTracer>(options);
-      }
-      tracer_->render(scene_->shown(), linear_);
+      // TraceOptions are fixed at construction: one tracer per pass (its
+      // Embree scene is rebuilt, a small cost beside the pass itself).
+      TraceOptions options;
+      options.threads = args_.threads;
+      options.all_shadows = shadows_;
+      options.samples_per_pixel = next_pass_spp(pass_spp_, args_.spp);
+      RayTracer(options).render(scene, linear_);
       frame_ = to_srgb(linear_);
+      pass_spp_ = options.samples_per_pixel;
       triangles_ = 0;
-      for (const Object& o : scene_->shown().objects) triangles_ += scene_->shown().meshes[o.mesh].triangles.size();
+      for (const Object& o : scene.objects) triangles_ += scene.meshes[o.mesh].triangles.size();
     } else {
+      // The rasterizer's shadows as `render` makes them (the file's lights
+      // with "shadows", all of them after H; its shadow method).
+      if (!renderer_) {
+        raster_shadows_ = raster_shadows({shadows_, "", 0, 16, args_.threads}, scene, LoadOptions{});
+        renderer_ = std::make_unique<Renderer>(RenderOptions{args_.threads, raster_shadows_.get()});
+      }
+      raster_shadows_.update(scene);
       RenderStats stats;
-      renderer_.render(scene_->shown(), frame_, &stats);
+      renderer_->render(scene, frame_, &stats);
       triangles_ = stats.triangles_in;
     }
     frame_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    dirty_ = false;
+    dirty_ = ray() && pass_spp_ < args_.spp;  // refine while nothing changes
     present_ = true;
   }
 
@@ -204,7 +231,9 @@ class Viewer {
     if (!error_.empty()) return t + " | ERROR: " + error_;
     t += " | shading " + (settings_.shading ? shading_name(*settings_.shading) : std::string("file"));
     t += " | model " + (settings_.model ? model_name(*settings_.model) : std::string("file"));
-    if (ray()) t += std::string(" | ray, shadows ") + (shadows_ ? "all" : "file");
+    t += " | outlines " + std::string(!settings_.outlines ? "file" : *settings_.outlines ? "on" : "off");
+    t += std::string(" | shadows ") + (shadows_ ? "all" : "file");
+    if (ray()) t += " | ray " + std::to_string(pass_spp_) + "/" + std::to_string(args_.spp) + " spp";
     if (scene_ && scene_->light_count()) {
       t += " | lights";
       for (std::size_t i = 0; i < scene_->light_count(); ++i) {
@@ -221,11 +250,12 @@ class Viewer {
   void move(const Camera& camera) {
     scene_->set_camera(camera);
     dirty_ = true;
+    pass_spp_ = 0;  // the shadows stay (they follow the camera themselves)
   }
 
   void change_settings() {
     scene_->apply(settings_);
-    dirty_ = true;
+    restart();
   }
 
   // The displayed frame is what `valgus render` writes for this camera and
@@ -236,8 +266,9 @@ class Viewer {
       if (ray()) write_image(screenshot_, linear_);
       else write_image(screenshot_, frame_);
       const Scene& s = scene_->shown();
-      const nlohmann::json line = {{"screenshot", screenshot_}, {"width", s.width}, {"height", s.height},
-                                   {"camera", camera_json(s.camera)}};
+      nlohmann::json line = {{"screenshot", screenshot_}, {"width", s.width}, {"height", s.height},
+                             {"camera", camera_json(s.camera)}, {"shadows", shadows_ ? "all" : "file"}};
+      if (ray()) line["spp"] = pass_spp_;  // render --renderer ray --spp N gives the same bytes
       std::printf("%s\n", line.dump().c_str());
       std::fflush(stdout);
     } catch (const Error& e) {
@@ -261,12 +292,10 @@ class Viewer {
       case SDLK_s: settings_.shading = next_shading(settings_.shading); change_settings(); break;
       case SDLK_m: settings_.model = next_model(settings_.model); change_settings(); break;
       case SDLK_p: case SDLK_F12: screenshot(); break;
+      case SDLK_o: settings_.outlines = next_outlines(settings_.outlines); change_settings(); break;
       case SDLK_h:
-        if (ray()) {
-          shadows_ = !shadows_;
-          tracer_.reset();  // its options are fixed at construction
-          dirty_ = true;
-        }
+        shadows_ = !shadows_;
+        restart();
         break;
       default:
         if (key.keysym.sym >= SDLK_1 && key.keysym.sym <= SDLK_9) {
@@ -306,7 +335,6 @@ class Viewer {
 
   ViewArgs args_;
   std::string screenshot_;
-  Renderer renderer_;
   SDL_Window* window_ = nullptr;
   SDL_Renderer* sdl_renderer_ = nullptr;
   SDL_Texture* texture_ = nullptr;
@@ -316,8 +344,10 @@ class Viewer {
   std::unique_ptr<ViewScene> scene_;
   std::unique_ptr<FileWatch> watch_;
   ViewSettings settings_;
-  std::unique_ptr<RayTracer> tracer_;
-  bool shadows_ = false;  // ray: every light casts shadows (else the file's `shadows`)
+  RasterShadows raster_shadows_;        // raster: made with renderer_, which points at them
+  std::unique_ptr<Renderer> renderer_;  // raster; remade by restart()
+  int pass_spp_ = 0;                    // ray: samples per pixel of the frame shown (0: none yet)
+  bool shadows_ = false;  // every light casts shadows (else the file's `shadows`), as render --shadows
   Image linear_;     // ray: the traced frame, linear
   SrgbImage frame_;  // the last good frame
   std::string error_;

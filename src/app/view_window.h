@@ -10,6 +10,7 @@ struct ViewArgs {
   std::string screenshot;  // where the screenshot key writes (default <stem>-view.png)
   int threads = 0;
   std::string renderer = "raster";  // or "ray": the Whitted ray tracer
+  int spp = 16;  // ray: progressive passes of 1, 4, 16, ... samples per pixel up to this
 };
 
 // Returns when the window is closed. Throws valgus::Error if no window can be

@@ -73,5 +73,41 @@ TEST(ViewControls, OverridesCycleAndApplyToTheShownSceneOnly) {
   EXPECT_EQ(view.shown().lights.size(), 3u);
 }
 
+TEST(ViewControls, OutlineOverrideCyclesAndBuildsTheEdgesOnce) {
+  EXPECT_EQ(next_outlines(std::nullopt), true);
+  EXPECT_EQ(next_outlines(true), false);
+  EXPECT_EQ(next_outlines(false), std::nullopt);
+  Scene s;
+  Mesh quad;  // two triangles: 5 edges, the diagonal shared
+  quad.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.meshes.push_back(quad);
+  s.objects.resize(2);
+  s.objects[1].outline.enabled = true;
+  s.objects[1].outline.width_px = 3;
+  ViewScene view(s);
+  ViewSettings settings;
+  settings.outlines = true;
+  view.apply(settings);
+  EXPECT_TRUE(view.shown().objects[0].outline.enabled);
+  EXPECT_EQ(view.shown().objects[1].outline.width_px, 3);  // the object's own style kept
+  EXPECT_EQ(view.shown().meshes[0].edges.size(), 5u);
+  settings.outlines = false;
+  view.apply(settings);
+  EXPECT_FALSE(view.shown().objects[1].outline.enabled);
+  view.apply({});
+  EXPECT_FALSE(view.shown().objects[0].outline.enabled);
+  EXPECT_TRUE(view.shown().objects[1].outline.enabled);
+}
+
+TEST(ViewControls, ProgressivePassesQuadrupleUpToTheMost) {
+  EXPECT_EQ(next_pass_spp(0, 16), 1);
+  EXPECT_EQ(next_pass_spp(1, 16), 4);
+  EXPECT_EQ(next_pass_spp(4, 16), 16);
+  EXPECT_EQ(next_pass_spp(16, 16), 16);
+  EXPECT_EQ(next_pass_spp(4, 9), 9);  // the last pass is exactly --spp
+  EXPECT_EQ(next_pass_spp(0, 1), 1);
+}
+
 }  // namespace
 }  // namespace valgus::app

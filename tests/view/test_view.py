@@ -324,28 +324,86 @@ def test_a_broken_scene_shows_its_error_and_keeps_the_last_good_frame(viewer, tm
     assert "ERROR" not in viewer.title()
 
 
-def test_ray_tracer_in_the_window_and_its_shadow_key(display, tmp_path):
-    shutil.copy(SPHERE, tmp_path / "sphere.obj")
-    # A floor under the sphere, so that shadows show.
+def floor_scene():
+    """The test scene with a floor under the sphere, so that shadows show."""
     s = scene()
     s["objects"].append({"mesh": {"positions": [[-3, -1, -3], [3, -1, -3], [3, -1, 3], [-3, -1, 3]],
                                   "triangles": [[0, 2, 1], [0, 3, 2]]}, "material": "m"})
-    write_json(tmp_path / "scene.json", s)
-    v = Viewer(display, tmp_path, tmp_path / "scene.json", ["--renderer", "ray"])
+    return s
+
+
+def rendered_png(tmp_path, *flags):
+    out = tmp_path / "rendered.png"
+    subprocess.run([VALGUS, "render", str(tmp_path / "scene.json"), "--quiet", *flags, "-o", str(out)],
+                   check=True, timeout=WAIT)
+    return out.read_bytes()
+
+
+def test_ray_tracer_refines_while_still_and_restarts_on_a_move(display, tmp_path):
+    shutil.copy(SPHERE, tmp_path / "sphere.obj")
+    write_json(tmp_path / "scene.json", floor_scene())
+    v = Viewer(display, tmp_path, tmp_path / "scene.json", ["--renderer", "ray", "--spp", "4"])
     try:
-        def traced(*flags):
-            out = tmp_path / "traced.png"
-            subprocess.run([VALGUS, "render", str(tmp_path / "scene.json"), "--renderer", "ray", "--quiet",
-                            *flags, "-o", str(out)], check=True, timeout=WAIT)
-            return out.read_bytes()
-        assert "ray, shadows file" in v.title()
-        v.screenshot()
-        assert v.shot.read_bytes() == traced()
+        # Passes of 1 then 4 samples per pixel; the last is render --spp 4's frame.
+        wait_for(lambda: "ray 4/4 spp" in v.title(), lambda: "the 4-sample pass (title %r)" % v.title())
+        assert "shadows file" in v.title()
+        line = v.screenshot()
+        assert line["spp"] == 4 and line["shadows"] == "file"
+        four = rendered_png(tmp_path, "--renderer", "ray", "--spp", "4")
+        assert v.shot.read_bytes() == four and four != rendered_png(tmp_path, "--renderer", "ray", "--spp", "1")
+        # H: shadows from every light, refined again from one sample.
         v.key("h")
-        wait_for(lambda: "shadows all" in v.title(), "shadows on")
+        wait_for(lambda: "shadows all" in v.title() and "ray 4/4 spp" in v.title(), "shadows on, refined")
         v.screenshot()
-        shadowed = traced("--shadows")
-        assert v.shot.read_bytes() == shadowed and shadowed != traced()
+        shadowed = rendered_png(tmp_path, "--renderer", "ray", "--spp", "4", "--shadows")
+        assert v.shot.read_bytes() == shadowed and shadowed != four
+        # A move restarts the passes; once still, the moved camera at 4 samples.
+        v.key("Left")
+        wait_for(lambda: v.screenshot()["camera"]["eye"] != line["camera"]["eye"], "the moved camera")
+        wait_for(lambda: "ray 4/4 spp" in v.title(), "the moved view refined")
+        moved = v.screenshot()
+        assert moved["spp"] == 4
+        write_json(tmp_path / "scene.json", dict(floor_scene(), camera=moved["camera"]))
+        # (The edit reloads the viewer with the same camera: the same frame.)
+        assert v.shot.read_bytes() == rendered_png(tmp_path, "--renderer", "ray", "--spp", "4", "--shadows")
+    finally:
+        v.close()
+    assert v.process.returncode == 0, v.stderr()
+
+
+def test_rasterizer_shadow_and_outline_keys(display, tmp_path):
+    shutil.copy(SPHERE, tmp_path / "sphere.obj")
+    s = floor_scene()
+    s["lights"][0]["shadows"] = True  # the file's own shadows show from the start
+    write_json(tmp_path / "scene.json", s)
+    v = Viewer(display, tmp_path, tmp_path / "scene.json")
+    try:
+        assert "shadows file" in v.title() and "outlines file" in v.title()
+        v.screenshot()
+        file_shadows = rendered_png(tmp_path)
+        assert v.shot.read_bytes() == file_shadows
+        v.key("h")
+        wait_for(lambda: "shadows all" in v.title(), "shadows of every light")
+        v.screenshot()
+        all_shadows = rendered_png(tmp_path, "--shadows")
+        assert v.shot.read_bytes() == all_shadows and all_shadows != file_shadows
+        v.key("h")
+        # O: every object outlined (the default style), as "outline": true in the file.
+        v.key("o")
+        wait_for(lambda: "outlines on" in v.title() and "shadows file" in v.title(), "outlines on")
+        v.screenshot()
+        outlined = dict(s, objects=[dict(o, outline=True) for o in s["objects"]])
+        write_json(tmp_path / "outlined.json", outlined)
+        out = tmp_path / "outlined.png"
+        subprocess.run([VALGUS, "render", str(tmp_path / "outlined.json"), "--quiet", "-o", str(out)], check=True,
+                       timeout=WAIT)
+        assert v.shot.read_bytes() == out.read_bytes() and out.read_bytes() != file_shadows
+        v.key("o")
+        wait_for(lambda: "outlines off" in v.title(), "outlines off")
+        v.key("o")
+        wait_for(lambda: "outlines file" in v.title(), "the file's outlines")
+        v.screenshot()
+        assert v.shot.read_bytes() == file_shadows
     finally:
         v.close()
     assert v.process.returncode == 0, v.stderr()
