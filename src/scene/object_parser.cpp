@@ -1,6 +1,7 @@
 // The scene file's "objects": placement, shading, material, and the mesh,
 // either a file (loaded once however many objects use it) or inline.
 #include "geometry/transform.h"
+#include "scene/limits.h"
 #include "scene/scene_meshes.h"
 #include "scene/scene_parts.h"
 #include "scene/scene_values.h"
@@ -8,6 +9,7 @@
 #include <valgus/error.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -75,7 +77,7 @@ class ObjectParser {
 
   void parse(const json::Node& node) {
     const json::Object obj(node, {"mesh", "material", "shading", "normals", "crease", "translate", "rotate", "scale",
-                                  "outline"});
+                                  "outline", "file_lights"});
     Object object;
     object.shading = defaults_.shading;
     NormalRecipe weighting{defaults_.normals, defaults_.crease_deg};
@@ -100,6 +102,9 @@ class ObjectParser {
     const json::Node mesh = obj.required("mesh");
     if (mesh.is_string()) {
       object.mesh = file_mesh(mesh, weighting, material.has_value(), mirrored);
+      bool lights = true;
+      if (auto n = obj.get("file_lights")) lights = n->boolean();
+      if (lights) add_file_lights(mesh, object.model);
       const Mesh& m = scene_.meshes[object.mesh];
       // With per-triangle materials the object's own index is unused; keep
       // it valid without adding a default material nobody needs.
@@ -128,6 +133,26 @@ class ObjectParser {
   std::uint32_t default_material() {
     if (!default_material_) default_material_ = add_default_material(scene_);
     return *default_material_;
+  }
+
+  // The lights of the object's file (glTF KHR_lights_punctual), placed by
+  // the object's matrix as its mesh is: positions by M, directions by M's
+  // 3 x 3 part (renormalised), a range by the cube root of |det M| (exact
+  // for a uniform scale). Each object naming the file brings its own copy.
+  void add_file_lights(const json::Node& node, const glm::mat4& model) {
+    const auto found = file_lights_.find(file_key(base_dir_ / node.string()));
+    if (found == file_lights_.end()) return;
+    const glm::mat3 linear(model);
+    const float range_scale = std::cbrt(std::abs(glm::determinant(linear)));
+    for (Light light : found->second) {
+      if (scene_.lights.size() >= limits::kMaxLights)
+        node.fail("its lights make more than the limit of " + std::to_string(limits::kMaxLights) + " lights");
+      light.position = glm::vec3(model * glm::vec4(light.position, 1.0f));
+      const glm::vec3 d = linear * light.direction;
+      if (glm::length(d) > 0) light.direction = glm::normalize(d);
+      light.range *= range_scale;
+      scene_.lights.push_back(light);
+    }
   }
 
   // Counts, before parsing, how many objects name each mesh file, so that
@@ -167,6 +192,7 @@ class ObjectParser {
       } catch (const Error& e) {
         node.fail(e.what());
       }
+      if (!it->second.data.lights.empty()) file_lights_.emplace(key, it->second.data.lights);
     }
     LoadedFile& file = it->second;
     const bool file_materials = !object_has_material && !file.data.mesh.triangle_material.empty();
@@ -205,6 +231,7 @@ class ObjectParser {
   std::optional<std::uint32_t> default_material_;
   std::map<std::string, LoadedFile> files_;
   std::map<std::string, int> uses_left_;
+  std::map<std::string, std::vector<Light>> file_lights_;  // kept after the file's arrays are moved out
   std::map<std::tuple<std::string, NormalRecipe, bool, bool>, std::uint32_t> meshes_;
 };
 

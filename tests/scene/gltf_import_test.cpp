@@ -269,6 +269,37 @@ TEST(SceneGltf, PunctualLights) {
   EXPECT_NEAR(glm::length(sun.direction - glm::vec3(-1, 0, 0)), 0, 1e-6f);
 }
 
+TEST(SceneGltf, PunctualLightsComeAlongIntoAJsonScenePlacedByTheObject) {
+  test::TempDir dir;
+  json doc = box_json();
+  doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  doc["extensions"]["KHR_lights_punctual"]["lights"] = json::array(
+      {{{"type", "point"}, {"intensity", 10}, {"range", 7.5}}, {{"type", "directional"}, {"color", {0, 1, 0}}}});
+  const double h = std::sqrt(0.5);
+  doc["nodes"].push_back({{"translation", {0, 4, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  doc["nodes"].push_back({{"rotation", {0, h, 0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}});
+  doc["scenes"][0]["nodes"] = {0, 2, 3};
+  write_gltf(dir, doc, box_bin());
+  // The scene's own light first, then the file's for each object naming it:
+  // the second object is scaled by 2, turned 90 deg about y (x -> -z) and
+  // moved by (1, 0, 0); the third leaves the file's lights out.
+  const Scene s = load_scene(dir.write("scene.json", R"({"lights": [{"type": "point", "position": [9, 9, 9]}],
+      "objects": [{"mesh": "box.gltf"}, {"mesh": "box.gltf", "scale": 2, "rotate": [0, 90, 0], "translate": [1, 0, 0]},
+                  {"mesh": "box.gltf", "file_lights": false}]})"));
+  ASSERT_EQ(s.lights.size(), 5u);
+  EXPECT_EQ(s.lights[0].position, glm::vec3(9, 9, 9));
+  EXPECT_NEAR(glm::length(s.lights[1].position - glm::vec3(0, 4, 0)), 0, 1e-6f);
+  EXPECT_EQ(s.lights[1].range, 7.5f);
+  EXPECT_EQ(s.lights[1].falloff, LightFalloff::gltf);
+  EXPECT_NEAR(glm::length(s.lights[2].direction - glm::vec3(-1, 0, 0)), 0, 1e-6f);
+  // (0, 4, 0) scaled to (0, 8, 0), the turn keeps it, then + (1, 0, 0).
+  EXPECT_NEAR(glm::length(s.lights[3].position - glm::vec3(1, 8, 0)), 0, 1e-5f);
+  EXPECT_NEAR(s.lights[3].range, 15, 1e-5f);
+  // -x turned 90 deg about y: +z.
+  EXPECT_NEAR(glm::length(s.lights[4].direction - glm::vec3(0, 0, 1)), 0, 1e-5f);
+  EXPECT_EQ(s.lights[4].color, glm::vec3(0, 1, 0));
+}
+
 struct BadGltf {
   const char* name;
   std::function<void(json&, std::string&)> edit;  // of Box.gltf and Box0.bin
