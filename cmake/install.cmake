@@ -46,7 +46,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # dependencies: recommended, not required, for whoever only runs valgus.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libglm-dev, fonts-dejavu-core")
+# The Python package (lib/python3/dist-packages/valgus) needs NumPy.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
-    "libassimp-dev, nlohmann-json3-dev, libpng-dev, libjpeg62-turbo-dev, libopenexr-dev, libtbb-dev, libfreetype-dev, libembree-dev, pkg-config")
+    "python3-numpy, libassimp-dev, nlohmann-json3-dev, libpng-dev, libjpeg62-turbo-dev, libopenexr-dev, libtbb-dev, libfreetype-dev, libembree-dev, pkg-config")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
