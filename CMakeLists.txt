@@ -163,6 +163,7 @@ if(VALGUS_TESTS)
   add_test(NAME InstalledPackage.CMakeAndPkgConfig
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check-install.sh ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(InstalledPackage.CMakeAndPkgConfig PROPERTIES SKIP_RETURN_CODE 77)
   gtest_discover_tests(valgus_tests DISCOVERY_TIMEOUT 60)
   # `valgus view` under Xvfb (tests/view, pytest): skipped with a message
   # where Xvfb, xdotool or ImageMagick is missing.
@@ -171,7 +172,7 @@ if(VALGUS_TESTS)
   # The Python module's tests (tests/python, pytest) against the module just built.
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "python tests skipped"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};VALGUS_BINARY=$<TARGET_FILE:valgus_cli>")
   set_tests_properties(view_xvfb PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "viewer tests skipped"
     ENVIRONMENT "VALGUS_BINARY=$<TARGET_FILE:valgus_cli>;VALGUS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")

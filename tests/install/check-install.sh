@@ -9,6 +9,13 @@
 # Usage: check-install.sh BUILD_DIR SOURCE_DIR [PYTHON]
 set -euo pipefail
 build=$1 source=$2
+# A sanitizer build's library needs the sanitizer runtime in whatever links
+# it, which an outside program built the ordinary way does not have: that is
+# not what this test is about. Exit 77 is ctest's "skipped" here.
+if grep -Eq '^VALGUS_(SANITIZE|FUZZ):BOOL=ON' "$build/CMakeCache.txt"; then
+  echo "install check skipped: sanitizer build"
+  exit 77
+fi
 work=$(mktemp -d /tmp/valgus-install-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" > /dev/null
@@ -51,8 +58,8 @@ for want in "valgus color delta-e" "--crease" "--screenshot" "--kl" "EXIT STATUS
   grep -qF -- "$want" <<<"$text" || { echo "man page lacks $want"; exit 1; }
 done
 # The Python package, imported from the install (not the build tree) by the
-# interpreter it was built for; an ASan build's module needs the sanitizer
-# runtime preloaded, so it is not imported there.
+# interpreter it was built for (a module built with a sanitizer by other
+# means than VALGUS_SANITIZE would need its runtime preloaded: not imported).
 module=$(ls "$work"/prefix/lib/python3*/dist-packages/valgus/_valgus*.so 2>/dev/null | head -1 || true)
 [ -n "$module" ] || { echo "the Python package is not installed under lib/python3.X/dist-packages"; exit 1; }
 python=${3:-/usr/bin/python3}
