@@ -259,6 +259,23 @@ def test_orbit_then_screenshot_matches_render_of_that_camera(viewer, tmp_path):
     viewer.wait_pixels(before, "the reset camera")
 
 
+def test_a_resized_window_renders_at_its_new_size(viewer, tmp_path):
+    # The frame follows the drawable: 300 x 150 pixels are render --width
+    # 300 --height 150 (the file's vertical field of view, the new aspect).
+    subprocess.run(["xdotool", "windowsize", viewer.window, "300", "150"], env=viewer.env, check=True,
+                   timeout=WAIT)
+    path = tmp_path / "expected.json"
+    write_json(path, scene())
+    out = tmp_path / "resized.ppm"
+    subprocess.run([VALGUS, "render", str(path), "--width", "300", "--height", "150", "-o", str(out)], check=True,
+                   timeout=WAIT)
+    expected = read_ppm(out.read_bytes())
+    assert expected[:2] == (300, 150)
+    viewer.wait_pixels(expected, "the frame at 300 x 150")
+    line = viewer.screenshot()
+    assert (line["width"], line["height"]) == (300, 150)
+
+
 def test_keys_change_shading_model_and_lights_as_the_file_would(viewer, tmp_path):
     gouraud = viewer.pixels()
     objects = lambda mode: [{"mesh": "sphere.obj", "material": "m", "shading": mode}]
