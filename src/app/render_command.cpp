@@ -45,6 +45,7 @@ struct RenderArgs {
   int width = 0, height = 0;
   int threads = 0;
   int msaa = 0, ssaa = 0;  // 0: the scene's (image.msaa, image.ssaa)
+  bool centroid = false;   // or the scene's image.centroid
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
@@ -140,6 +141,7 @@ Scene load_input(const RenderArgs& args, const LoadOptions& options) {
   if (args.height) scene.height = args.height;
   if (args.msaa) scene.msaa = args.msaa;
   if (args.ssaa) scene.ssaa = args.ssaa;
+  if (args.centroid) scene.centroid = true;
   apply_camera_overrides(scene.camera, view);
   return scene;
 }
@@ -190,16 +192,26 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-// Each of `repeat` calls of frame() timed, in ms.
+// The process's CPU time so far (all threads, user + system), in ms.
+double cpu_ms() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+// Each of `repeat` calls of frame() timed, in ms; `cpu` gains their CPU time.
 template <typename Frame>
-std::vector<double> timed_frames(int repeat, Frame&& frame) {
+std::vector<double> timed_frames(int repeat, double& cpu, Frame&& frame) {
   std::vector<double> ms;
+  const double cpu_start = cpu_ms();
   for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  cpu += cpu_ms() - cpu_start;
   return ms;
 }
 
@@ -239,7 +251,7 @@ class FrameRenderer {
   std::vector<double> render(const Scene& scene, const std::string& output, RenderTimeout& timeout) {
     std::vector<double> ms;
     if (tracer_) {
-      ms = timed_frames(args_.repeat, [&] {
+      ms = timed_frames(args_.repeat, cpu_ms_, [&] {
         tracer_->render(scene, image_, &rays_);
         builds_.scene_builds += rays_.scene_builds;
       });
@@ -247,8 +259,8 @@ class FrameRenderer {
       const auto [scene_builds, maps] = shadows_.update(scene);
       builds_.scene_builds += scene_builds;
       builds_.shadow_maps += maps;
-      ms = linear_ ? timed_frames(args_.repeat, [&] { renderer_->render(scene, image_, &stats_); })
-                   : timed_frames(args_.repeat, [&] { renderer_->render(scene, srgb_, &stats_); });
+      ms = linear_ ? timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, image_, &stats_); })
+                   : timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, srgb_, &stats_); });
     }
     ++frames_done_;
     timeout.start_writing();
@@ -264,6 +276,7 @@ class FrameRenderer {
   const RenderStats& stats() const { return stats_; }
   const TraceStats& rays() const { return rays_; }
   const BuildCounts& builds() const { return builds_; }
+  double cpu_ms() const { return cpu_ms_; }  // of all timed frames
 
  private:
   const RenderArgs& args_;
@@ -278,6 +291,7 @@ class FrameRenderer {
   RenderStats stats_;
   TraceStats rays_;
   BuildCounts builds_;
+  double cpu_ms_ = 0;
 };
 
 void run(const RenderArgs& args) {
@@ -318,6 +332,7 @@ void run(const RenderArgs& args) {
   RenderStats stats;
   TraceStats rays;
   BuildCounts builds;
+  double cpu = 0;
   {
     FrameRenderer renderer(args, options, scene, linear, frames ? range.last - range.first + 1 : 1);
     if (frames) {
@@ -333,6 +348,7 @@ void run(const RenderArgs& args) {
     stats = renderer.stats();
     rays = renderer.rays();
     builds = renderer.builds();
+    cpu = renderer.cpu_ms();
   }
 
   if (to_stdout) {
@@ -368,7 +384,9 @@ void run(const RenderArgs& args) {
                                    {"triangles", stats.triangles_in},
                                    {"width", scene.width},
                                    {"height", scene.height},
-                                   {"peak_rss_mb", peak_rss_mb()}};
+                                   {"peak_rss_mb", peak_rss_mb()},
+                                   // CPU time per frame, all threads: what a frame costs on a busy machine
+                                   {"cpu_ms", cpu / static_cast<double>(n)}};
     if (ray) {
       std::uint64_t triangles = 0;
       for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
@@ -415,6 +433,9 @@ void add_render_command(CLI::App& app) {
                   "rasterizer multisampling: 1, 2, 4, 8 or 16 standard sample positions per pixel, shaded once per "
                   "pixel and triangle (default: the scene's image.msaa, else 1)")
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  cmd->add_flag("--centroid", args->centroid,
+                "with --msaa: shade a partly covered pixel at the mean of its covered samples (GLSL centroid), "
+                "not at the centre extrapolated");
   cmd->add_option("--ssaa", args->ssaa,
                   "rasterizer supersampling: N x N samples per pixel, each shaded, for reference renders "
                   "(default: the scene's image.ssaa, else 1)")
