@@ -5,11 +5,14 @@
 #include "raster/srgb_rows.h"
 
 #include <algorithm>
+#include <span>
 
 namespace valgus::raster {
 namespace {
 
 static_assert(kMaxSamples == 16, "MixedPixel holds 16 layers");
+
+std::span<const MixedPixel> mixed(const SampleBuffers& s) { return {s.mixed_pixels.data(), std::size_t(s.mixed_count)}; }
 
 // Layer 0 of every pixel into buffers.id: what sample 0 sees, or for a
 // pixel whose samples differ (mixed: at edges only), its first triangle;
@@ -39,7 +42,7 @@ int gather_layers(TileBuffers& buf, const TileRect& rect) {
     for (int lx = 0; lx < rect.width(); ++lx) {
       const std::size_t p = std::size_t(ly) * kTileSize + lx;
       if (!s.mixed[p]) continue;
-      MixedPixel& m = s.mixed_pixels.emplace_back();
+      MixedPixel& m = s.mixed_pixels[s.mixed_count++];
       m.pixel = static_cast<std::uint16_t>(p);
       m.layers = 0, m.background = 0;
       for (int k = 0; k < s.count; ++k) {
@@ -89,7 +92,7 @@ void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
   const int layers = gather_layers(buf, rect);
   const float per_sample = 1.0f / float(s.count);
   if (frame.centroid)
-    for (const MixedPixel& m : s.mixed_pixels) buf.id[m.pixel] = shading_entry(frame, buf, m, 0);
+    for (const MixedPixel& m : mixed(s)) buf.id[m.pixel] = shading_entry(frame, buf, m, 0);
   shade_tile(frame, buf, rect);
   for (int ly = 0; ly < rect.height(); ++ly)
     for (int lx = 0; lx < rect.width(); ++lx) {
@@ -97,17 +100,17 @@ void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
       const bool empty = buf.id[p] == TileBuffers::kEmpty;
       for (int c = 0; c < 3; ++c) s.sum[3 * p + c] = empty ? frame.background[c] : buf.color[3 * p + c];
     }
-  for (const MixedPixel& m : s.mixed_pixels) {
+  for (const MixedPixel& m : mixed(s)) {
     const float wb = float(m.background) * per_sample, w0 = float(m.hits[0]) * per_sample;
     for (int c = 0; c < 3; ++c)
       s.sum[3 * m.pixel + c] = wb * frame.background[c] + w0 * buf.color[3 * m.pixel + c];
   }
   for (int layer = 1; layer < layers; ++layer) {
     std::fill_n(buf.id, SampleBuffers::kPlane, TileBuffers::kEmpty);
-    for (const MixedPixel& m : s.mixed_pixels)
+    for (const MixedPixel& m : mixed(s))
       if (layer < m.layers) buf.id[m.pixel] = shading_entry(frame, buf, m, layer);
     shade_tile(frame, buf, rect);
-    for (const MixedPixel& m : s.mixed_pixels) {
+    for (const MixedPixel& m : mixed(s)) {
       if (layer >= m.layers) continue;
       const float w = float(m.hits[layer]) * per_sample;
       for (int c = 0; c < 3; ++c) s.sum[3 * m.pixel + c] += w * buf.color[3 * m.pixel + c];

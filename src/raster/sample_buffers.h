@@ -31,7 +31,8 @@ struct SampleBuffers {
   std::vector<float> depth;        // count planes
   std::vector<std::uint32_t> id;   // count planes
   std::vector<std::uint8_t> mixed;       // per pixel: its samples differ
-  std::vector<MixedPixel> mixed_pixels;  // the tile's mixed pixels, in pixel order
+  std::vector<MixedPixel> mixed_pixels;  // the tile's mixed pixels, in pixel order: the first mixed_count
+  int mixed_count = 0;
   std::vector<float> sum;          // resolved linear RGB, 3 per pixel
 
   void clear(int samples) {
@@ -40,7 +41,8 @@ struct SampleBuffers {
     id.assign(kPlane * samples, kEmpty);
     mixed.resize(kPlane);
     sum.resize(3 * kPlane);
-    mixed_pixels.clear();
+    mixed_pixels.resize(kPlane);  // sized once: no per-tile initialisation
+    mixed_count = 0;
   }
   float* depth_plane(int s) { return depth.data() + kPlane * s; }
   std::uint32_t* id_plane(int s) { return id.data() + kPlane * s; }
