@@ -25,6 +25,13 @@ enum class FresnelModel { schlick, dielectric, conductor };
 // Measured metals with tabulated complex indices (data/spectra/metals).
 enum class Metal { none, gold, silver, copper, aluminium };
 
+// glTF 2.0 material.alphaMode (docs/shading.md, "Alpha"): alpha is
+// baseColorFactor.a x the base colour texture's alpha x COLOR_0's alpha.
+// opaque ignores it; mask keeps the pixels with alpha >= alpha_cutoff, fully
+// opaque; blend composites over what is behind (drawn after every opaque
+// surface, back to front, depth-tested without writing depth).
+enum class AlphaMode { opaque, mask, blend };
+
 constexpr bool is_microfacet(ReflectionModel m) {
   return m == ReflectionModel::cook_torrance_1982 || m == ReflectionModel::cook_torrance ||
          m == ReflectionModel::gltf_pbr;
@@ -94,6 +101,8 @@ struct Material {
   float metallic = 1;             // gltf-pbr, [0, 1]
   glm::vec3 base_color{1, 1, 1};  // gltf-pbr, linear
   float alpha = 1;                // glTF baseColorFactor's alpha (opacity)
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha_cutoff = 0.5f;      // mask: glTF alphaCutoff (default 0.5), >= 0
   MicrofacetDistribution distribution = MicrofacetDistribution::ggx;
   MaskingShadowing masking = MaskingShadowing::smith_height_correlated;
   FresnelModel fresnel = FresnelModel::schlick;

@@ -27,6 +27,10 @@ struct MaterialFrame {
   const Material* material = nullptr;
   bool textured = false;
   glm::vec3 ambient_term{0};  // k_a A, the part of terms.base that occlusion scales
+  // Not opaque: the rasterizer alpha-tests (mask) or defers (blend) its
+  // triangles (alpha_pass.h); such a material is also `textured`, since its
+  // alpha is read per pixel.
+  AlphaMode alpha = AlphaMode::opaque;
 };
 
 struct ObjectFrame {
@@ -60,9 +64,9 @@ struct Frame {
   std::vector<glm::vec3> world_normal;    // Phong
   std::vector<glm::vec3> color_front;     // Gouraud: lit with n
   std::vector<glm::vec3> color_back;      // Gouraud on double-sided materials: lit with -n
-  // Phong with a textured material: the mesh's UV sets ((0, 0) where it has
-  // none), world-space tangents (w = handedness, times the sign of det M)
-  // and vertex colours (white where it has none).
+  // With a textured material (in any shading mode): the mesh's UV sets
+  // ((0, 0) where it has none), world-space tangents (w = handedness, times
+  // the sign of det M) and vertex colours (white where it has none).
   std::vector<glm::vec2> uv0, uv1;
   std::vector<glm::vec4> world_tangent;
   std::vector<glm::vec4> vertex_color;

@@ -10,6 +10,7 @@
 // No include guard: each including file compiles it for its own target.
 #include <hwy/highway.h>
 
+#include "raster/alpha_pass.h"
 #include "raster/tile.h"
 #include "raster/transform.h"
 
@@ -25,20 +26,9 @@ namespace {
 
 // A bin entry re-read: the triangle's window-space vertices in raster order
 // (positive area) and where it came from.
-struct Corners {
-  std::int32_t x[3], y[3];
-  float z[3], inv_w[3];
-  double inv_area2;  // 1 / (twice the area), positive
-  PixelBox box;
+struct Corners : RasterCorners {
   std::uint32_t object;
   std::uint32_t triangle;  // in the object's mesh
-  bool back_face;
-  const ClipBary* bary;  // nullptr if not clipped
-
-  // Which original vertex raster vertex k interpolates from: a back face is
-  // rasterized with vertices 1 and 2 swapped, so that its edge functions are
-  // positive inside; a clipped piece's bary is in raster order already.
-  int source_vertex(int k) const { return back_face && !bary && k ? 3 - k : k; }
 };
 
 // Walks one chunk's bin for one tile, turning entries back into triangles.
@@ -259,14 +249,7 @@ bool rasterize(const Corners& t, std::uint32_t id, const TileRect& rect, TileBuf
   // the first pixel (x0, y0), moved back to the tile's first pixel. Planes
   // are stored in the order of the vertices they interpolate from (see
   // Corners::source_vertex).
-  for (int k = 0; k < 3; ++k) {
-    const double scale = t.inv_area2 * t.inv_w[k];
-    const double gx = double(e[k].step_x) * scale, gy = double(e[k].step_y) * scale;
-    const int j = t.source_vertex(k);
-    planes.c[j] = float(double(e[k].value - bias[k]) * scale - gx * (x0 - rect.x0) - gy * (y0 - rect.y0));
-    planes.gx[j] = float(gx);
-    planes.gy[j] = float(gy);
-  }
+  for (int k = 0; k < 3; ++k) set_bary_plane(t, k, e[k].value - bias[k], e[k].step_x, e[k].step_y, x0 - rect.x0, y0 - rect.y0, planes);
   return true;
 }
 
@@ -277,19 +260,25 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
   std::fill_n(buf.depth, kTileSize * kTileSize, 1.0f);
   std::fill_n(buf.id, kTileSize * kTileSize, TileBuffers::kEmpty);
   buf.entries.clear();
+  buf.blend.clear();
   for (const SetupChunk& chunk : chunks) {
     if (chunk.bins[tile].empty()) continue;
     BinReader reader(frame, chunk);
     for (std::uint32_t ref : chunk.bins[tile]) {
       const Corners t = reader.read(ref);
+      const ObjectFrame& o = frame.objects[t.object];
+      const std::uint32_t material =
+          o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[t.triangle];
+      const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
+      if (frame.materials[material].alpha != AlphaMode::opaque) {
+        alpha_triangle(frame, t, {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0)},
+                       rect, buf);
+        continue;
+      }
       // Only a triangle that wins a pixel (for now) needs an entry.
       const auto id = static_cast<std::uint32_t>(buf.entries.size());
       BaryPlanes planes;
       if (!rasterize(t, id, rect, buf, planes)) continue;
-      const ObjectFrame& o = frame.objects[t.object];
-      const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
-      const std::uint32_t material =
-          o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[t.triangle];
       TileEntry& e = buf.entries.emplace_back();
       e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0)};
     }

@@ -8,7 +8,7 @@
 
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
-#include "raster/textured_pixel.h"
+#include "raster/alpha_pass.h"
 #include "raster/stylise.h"
 #include "raster/tile_interpolate.h"
 #include "shading/batch.h"
@@ -154,6 +154,10 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         continue;
       }
       const TileEntry& entry = buf.entries[ids[x]];
+      if (entry.shading != ShadingMode::phong && frame.materials[entry.material].textured) {
+        out.put(x, y, textured_entry_color(frame, entry, x - rect.x0, y - rect.y0));
+        continue;
+      }
       if (entry.shading == ShadingMode::flat) {
         out.put(x, y, entry.flat_color);
         continue;
@@ -168,17 +172,12 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         phong.material = entry.material;
         textured = frame.materials[entry.material].textured;
       }
-      const glm::vec3 p = interpolate(frame.world_position, entry.vertex, b);
-      glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));
       if (textured) {
-        // The next pixel centres along x and y on the same planes: exact
-        // per-pixel derivatives of the perspective-correct UV.
-        const int dx = x - rect.x0, dy = y - rect.y0;
-        out.put(x, y, shade_textured_pixel(frame, frame.materials[entry.material], entry.vertex, b,
-                                           barycentrics(entry, dx + 1, dy), barycentrics(entry, dx, dy + 1), p, n,
-                                           entry.back_face));
+        out.put(x, y, textured_entry_color(frame, entry, x - rect.x0, y - rect.y0));
         continue;
       }
+      const glm::vec3 p = interpolate(frame.world_position, entry.vertex, b);
+      glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));
       if (entry.back_face) n = -n;
       const int i = phong.count++;
       phong.set(i, p, n);
@@ -191,6 +190,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
   }
   flush(frame, phong, rect, out);
   if (frame.stylised) stylise_tile(frame, buf, rect, out);
+  if (!buf.blend.empty()) blend_tile(frame, buf, rect, out);
 }
 
 }  // namespace

@@ -44,7 +44,16 @@ glm::vec3 mapped_normal(const glm::vec3& n, const glm::vec4& tangent, const glm:
 
 }  // namespace
 
-glm::vec3 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                           const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy) {
+  const PixelUV uv{frame, vertex, b, b_dx, b_dy};
+  glm::vec4 base = at(frame.vertex_color, vertex, b);  // COLOR_0 multiplies baseColor (glTF)
+  if (const TextureRef& r = material.material->textures[TextureSlot::base_color]; r.present()) base *= uv.sample(r);
+  base.w *= material.material->alpha;
+  return base;
+}
+
+glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                                const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
                                const glm::vec3& n_front, bool back_face) {
   const Material& m = *material.material;
@@ -52,8 +61,7 @@ glm::vec3 shade_textured_pixel(const Frame& frame, const MaterialFrame& material
   const PixelUV uv{frame, vertex, b, b_dx, b_dy};
   shading::SurfaceTerms s = material.terms;
 
-  glm::vec4 base = at(frame.vertex_color, vertex, b);  // COLOR_0 multiplies baseColor (glTF)
-  if (const TextureRef& r = maps[TextureSlot::base_color]; r.present()) base *= uv.sample(r);
+  const glm::vec4 base = pixel_base_color(frame, material, vertex, b, b_dx, b_dy);
   const glm::vec3 base_rgb(base);
   s.k_d *= base_rgb;
   s.microfacet.rho_d *= base_rgb;
@@ -76,7 +84,7 @@ glm::vec3 shade_textured_pixel(const Frame& frame, const MaterialFrame& material
     n = mapped_normal(n_front, at(frame.world_tangent, vertex, b), uv.sample(r), r.scale);
   if (back_face) n = -n;
   const glm::vec3 v = glm::normalize(frame.eye - p);
-  return shading::illuminate(material.model, s, frame.lights, p, n, v);
+  return {shading::illuminate(material.model, s, frame.lights, p, n, v), base.w};
 }
 
 }  // namespace valgus::raster

@@ -16,8 +16,15 @@ namespace valgus::raster {
 // pixel on), whose differences give d(uv)/dx and d(uv)/dy. n: the
 // interpolated unit normal on the front side; back_face: the pixel sees the
 // back (double-sided), where normal, tangent and bitangent all turn over.
-glm::vec3 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+// Returns the lit colour and the pixel's alpha (as pixel_base_color's).
+glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                                const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
                                const glm::vec3& n, bool back_face);
+
+// The pixel's base colour: COLOR_0 x the baseColor texture (RGB, which the
+// material's constants multiply), and its alpha, baseColorFactor.a x COLOR_0
+// alpha x texture alpha (glTF 2.0 section 3.9.2, alpha coverage).
+glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                           const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy);
 
 }  // namespace valgus::raster

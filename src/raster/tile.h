@@ -6,6 +6,7 @@
 // that passes an early depth test, without paying for overdraw.
 #include "raster/raster_triangle.h"
 #include "raster/setup.h"
+#include "raster/transform.h"
 #include "raster/shadowed_lighting.h"
 #include "shading/batch.h"
 
@@ -33,6 +34,44 @@ struct TileEntry {
   glm::vec3 flat_color;     // flat shading: the triangle's one colour, lit by resolve_tile
 };
 
+// A triangle as the rasterizer walks it: snapped window-space vertices in
+// raster order (positive area).
+struct RasterCorners {
+  std::int32_t x[3], y[3];
+  float z[3], inv_w[3];
+  double inv_area2;  // 1 / (twice the area), positive
+  PixelBox box;
+  bool back_face;
+  const ClipBary* bary;  // nullptr if not clipped
+
+  // Which original vertex raster vertex k interpolates from: a back face is
+  // rasterized with vertices 1 and 2 swapped, so that its edge functions are
+  // positive inside; a clipped piece's bary is in raster order already.
+  int source_vertex(int k) const { return back_face && !bary && k ? 3 - k : k; }
+};
+
+// Raster vertex k's barycentric plane over the tile: q_k = lambda_k / w_k =
+// E_k / (2A w_k), from the unbiased edge value `value` of the edge opposite
+// k at the pixel (ox, oy) of the tile (in pixels from its first) and the
+// edge's steps per pixel, moved back to the tile's first pixel. Planes are
+// stored in the order of the vertices they interpolate from.
+inline void set_bary_plane(const RasterCorners& t, int k, std::int64_t value, std::int64_t step_x, std::int64_t step_y,
+                           int ox, int oy, BaryPlanes& planes) {
+  const double scale = t.inv_area2 * t.inv_w[k];
+  const double gx = double(step_x) * scale, gy = double(step_y) * scale;
+  const int j = t.source_vertex(k);
+  planes.c[j] = float(double(value) * scale - gx * ox - gy * oy);
+  planes.gx[j] = float(gx);
+  planes.gy[j] = float(gy);
+}
+
+// A blended triangle of the tile, drawn after the opaque ones (alpha_pass.h).
+struct BlendTriangle {
+  RasterCorners corners;
+  std::uint32_t entry;  // its TileEntry
+  float depth;          // sort key: mean window depth of its corners
+};
+
 struct TileRect {
   int x0, y0, x1, y1;  // pixels, end exclusive
   int width() const { return x1 - x0; }
@@ -58,6 +97,7 @@ struct TileBuffers {
   float depth[kTileSize * kTileSize];
   std::uint32_t id[kTileSize * kTileSize];  // index into entries
   std::vector<TileEntry> entries;
+  std::vector<BlendTriangle> blend;  // in submission order until sorted back to front
   PhongPoints phong;
   std::uint32_t flat_entry[kTileSize * kTileSize];  // the entry each point of a flat batch lights
   float color[kTileSize * kTileSize * 3];  // shaded linear RGB, for 8-bit output

@@ -25,13 +25,16 @@ void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
   bool textured = false;
   bool stylised = false;  // some material needs the world position of every pixel (art, contours)
   for (const Material& m : scene.materials) {
-    const bool maps = std::any_of(m.textures.slots.begin(), m.textures.slots.end(),
+    const bool maps = m.alpha_mode != AlphaMode::opaque ||
+                      std::any_of(m.textures.slots.begin(), m.textures.slots.end(),
                                   [](const TextureRef& r) { return r.present(); });
     textured |= maps;
     const bool npr = m.npr.model != NprModel::none || m.npr.art.style != ArtStyle::none;
     stylised |= m.npr.art.style != ArtStyle::none || (m.npr.model == NprModel::map && m.npr.map.contour_interval > 0);
     frame.materials.push_back({shading::surface_terms(m, scene.ambient), m.model, m.double_sided, npr ? &m.npr : nullptr,
-                               &m, maps, m.ambient * scene.ambient});
+                               &m, maps, m.ambient * scene.ambient,
+                               // Shadow depth maps ignore alpha, as shadow rays do.
+                               view.depth_only ? AlphaMode::opaque : m.alpha_mode});
   }
   frame.stylised = stylised;
   if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
@@ -60,7 +63,7 @@ void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
   size(frame.world_normal, phong);
   size(frame.color_front, gouraud);
   size(frame.color_back, gouraud && double_sided);
-  const std::size_t textured_vertices = phong && textured ? vertices : 0;
+  const std::size_t textured_vertices = textured && !view.depth_only ? vertices : 0;
   frame.uv0.resize(textured_vertices);
   frame.uv1.resize(textured_vertices);
   frame.world_tangent.resize(textured_vertices);
@@ -138,7 +141,7 @@ void process_vertices(Frame& frame, const ObjectFrame& o, std::uint32_t first, s
     }
     start = end;
   }
-  if (o.shading == ShadingMode::phong && !frame.uv0.empty()) copy_texture_attributes(frame, o, first, last);
+  if (!frame.uv0.empty()) copy_texture_attributes(frame, o, first, last);
 }
 
 }  // namespace valgus::raster

@@ -183,14 +183,21 @@ class Flattener {
     return std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME;
   }
 
+  // The glTF file's index of assimp's material `index` (assimp renumbers them).
+  unsigned gltf_index(unsigned index) const {
+    const GltfExtras* extras = options_.gltf_extras;
+    return extras && index < extras->assimp_material.size() ? extras->assimp_material[index] : index;
+  }
+
   std::uint32_t file_material(unsigned index) {
     if (index >= scene_.mNumMaterials || is_importer_default(index)) return kNoFileMaterial;
     if (auto it = material_index_.find(index); it != material_index_.end()) return it->second;
     const auto slot = static_cast<std::uint32_t>(out_.materials.size());
-    out_.materials.push_back(convert_material(*scene_.mMaterials[index], index));
+    const unsigned file_index = gltf_index(index);
+    out_.materials.push_back(convert_material(*scene_.mMaterials[index], file_index));
     if (options_.gltf_textures) {
       const auto& refs = options_.gltf_textures->materials;
-      out_.material_textures.push_back(index < refs.size() ? refs[index] : MaterialTextures{});
+      out_.material_textures.push_back(file_index < refs.size() ? refs[file_index] : MaterialTextures{});
     } else {
       out_.material_textures.push_back(mtl_textures(*scene_.mMaterials[index], out_.materials.back().name));
     }
@@ -198,6 +205,7 @@ class Flattener {
     return slot;
   }
 
+  // index: the glTF file's material index (for glTF files).
   Material convert_material(const aiMaterial& m, unsigned index) const {
     Material out;
     aiString name;
@@ -228,6 +236,10 @@ class Flattener {
     // KHR_materials_emissive_strength, which assimp 5.2 does not read.
     const GltfExtras* extras = options_.gltf_extras;
     if (extras && index < extras->emissive_strength.size()) out.emission *= extras->emissive_strength[index];
+    if (extras && index < extras->alpha_mode.size()) {
+      out.alpha_mode = extras->alpha_mode[index];
+      out.alpha_cutoff = extras->alpha_cutoff[index];
+    }
     int two_sided = 0;
     if (m.Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS) out.double_sided = two_sided != 0;
     check_material(out);

@@ -534,6 +534,20 @@ GltfExtras read_extras(const json::Node& root) {
         if (!(strength >= 0)) s->fail("must be >= 0, got " + std::to_string(strength));
       }
       extras.emissive_strength.push_back(strength);
+      AlphaMode mode = AlphaMode::opaque;
+      if (auto a = nested(m, {"alphaMode"})) {
+        const std::string name = a->string();
+        if (name == "MASK") mode = AlphaMode::mask;
+        else if (name == "BLEND") mode = AlphaMode::blend;
+        else if (name != "OPAQUE") a->fail("unknown alphaMode \"" + name + "\" (OPAQUE, MASK or BLEND)");
+      }
+      float cutoff = 0.5f;
+      if (auto c = nested(m, {"alphaCutoff"})) {
+        cutoff = c->number();
+        if (!(cutoff >= 0)) c->fail("must be >= 0, got " + std::to_string(cutoff));
+      }
+      extras.alpha_mode.push_back(mode);
+      extras.alpha_cutoff.push_back(cutoff);
     }
   }
   if (auto lights = nested(root, {"extensions", "KHR_lights_punctual", "lights"})) {
@@ -576,6 +590,7 @@ GltfData check_gltf(const std::string& path, const LoadOptions& options) {
   data.buffers.assign(checker.buffers_.begin(), checker.buffers_.end());
   data.views = std::move(checker.views_);
   data.extras = read_extras(root);
+  data.extras.assimp_material = assimp_material_order(root);
   return data;
 }
 

@@ -18,9 +18,18 @@ namespace valgus {
 struct GltfExtras {
   // Per glTF materials[i]: KHR_materials_emissive_strength (1 when absent).
   std::vector<float> emissive_strength;
+  // Per glTF materials[i]: alphaMode and alphaCutoff (OPAQUE, 0.5 when absent).
+  std::vector<AlphaMode> alpha_mode;
+  std::vector<float> alpha_cutoff;
+  // assimp's material i is the file's materials[assimp_material[i]]
+  // (gltf_material_order.cpp); beyond its size, the same index.
+  std::vector<std::uint32_t> assimp_material;
   // Per KHR_lights_punctual light, in the extension's order: range (0 = infinite).
   std::vector<float> light_range;
 };
+
+// The glTF material index of each material assimp imports, in assimp's order.
+std::vector<std::uint32_t> assimp_material_order(const json::Node& root);
 
 struct GltfBufferView {
   std::size_t buffer, offset, length, stride;

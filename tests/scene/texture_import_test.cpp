@@ -344,3 +344,42 @@ TEST(SceneTextures, GeneratedTangentsMatchTheFilesOnTheMirrorTest) {
 
 }  // namespace
 }  // namespace valgus
+
+namespace valgus {
+namespace {
+
+// assimp numbers glTF materials in the order the default scene first uses
+// them: here the scene lists node 1 (material "Second", BLEND, untextured)
+// before node 0 (material "Quad", MASK at 0.3, textured). Each material must
+// still get its own alphaMode, alphaCutoff and textures.
+TEST(SceneTextures, GltfMaterialsKeepTheirOwnPropertiesWhateverAssimpsOrder) {
+  test::TempDir dir;
+  std::string bin;
+  json doc = quad_gltf(bin);
+  doc["materials"][0]["alphaMode"] = "MASK";
+  doc["materials"][0]["alphaCutoff"] = 0.3;
+  doc["materials"].push_back({{"name", "Second"}, {"alphaMode", "BLEND"}});
+  json second = doc["meshes"][0];
+  second["primitives"][0]["material"] = 1;
+  doc["meshes"].push_back(second);
+  doc["nodes"].push_back({{"mesh", 1}, {"translation", {2, 0, 0}}});
+  doc["scenes"][0]["nodes"] = {1, 0};
+  const MeshFile f = read_mesh_file(write_quad(dir, doc, bin));
+  ASSERT_EQ(f.materials.size(), 2u);
+  ASSERT_EQ(f.material_textures.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Material& m = f.materials[i];
+    const bool quad = m.name == "Quad";
+    EXPECT_TRUE(quad || m.name == "Second") << m.name;
+    EXPECT_EQ(m.alpha_mode, quad ? AlphaMode::mask : AlphaMode::blend) << m.name;
+    EXPECT_FLOAT_EQ(m.alpha_cutoff, quad ? 0.3f : 0.5f) << m.name;
+    EXPECT_EQ(f.material_textures[i][TextureSlot::base_color].present(), quad) << m.name;
+  }
+  json bad = quad_gltf(bin);
+  bad["materials"][0]["alphaMode"] = "CLEAR";
+  test::error_of([&] { read_mesh_file(write_quad(dir, bad, bin)); },
+                 {"quad.gltf: materials[0].alphaMode: unknown alphaMode \"CLEAR\" (OPAQUE, MASK or BLEND)"});
+}
+
+}  // namespace
+}  // namespace valgus

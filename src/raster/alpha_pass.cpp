@@ -1,0 +1,63 @@
+#include "raster/alpha_pass.h"
+
+#include "raster/textured_pixel.h"
+
+namespace valgus::raster {
+namespace {
+
+void set_planes(const RasterCorners& t, const TileRect& rect, BaryPlanes& planes) {
+  const std::int64_t px = std::int64_t(rect.x0) * kSubpixel + kSubpixel / 2;
+  const std::int64_t py = std::int64_t(rect.y0) * kSubpixel + kSubpixel / 2;
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const std::int64_t value = edge_function(t.x[a], t.y[a], t.x[b], t.y[b], px, py);
+    set_bary_plane(t, k, value, std::int64_t(t.y[b] - t.y[a]) * kSubpixel, -std::int64_t(t.x[b] - t.x[a]) * kSubpixel, 0,
+                   0, planes);
+  }
+}
+
+glm::vec4 base_color(const Frame& frame, const TileEntry& e, int dx, int dy) {
+  return pixel_base_color(frame, frame.materials[e.material], e.vertex, barycentrics(e, dx, dy),
+                          barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1));
+}
+
+}  // namespace
+
+void alpha_triangle(const Frame& frame, const RasterCorners& t, TileEntry entry, const TileRect& rect,
+                    TileBuffers& buf) {
+  set_planes(t, rect, entry.planes);
+  const auto id = static_cast<std::uint32_t>(buf.entries.size());
+  buf.entries.push_back(entry);
+  const MaterialFrame& material = frame.materials[entry.material];
+  if (material.alpha == AlphaMode::blend) {
+    buf.blend.push_back({t, id, (t.z[0] + t.z[1] + t.z[2]) / 3});
+    return;
+  }
+  const float cutoff = material.material->alpha_cutoff;
+  bool won = false;
+  for_each_covered(t, rect, [&](int x, int y, float z) {
+    const int dx = x - rect.x0, dy = y - rect.y0, index = dy * kTileSize + dx;
+    if (!(z < buf.depth[index]) || !(base_color(frame, buf.entries[id], dx, dy).w >= cutoff)) return;
+    buf.depth[index] = z;
+    buf.id[index] = id;
+    won = true;
+  });
+  if (!won) buf.entries.pop_back();
+}
+
+glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, int dy) {
+  const glm::vec3 b = barycentrics(e, dx, dy);
+  if (e.shading == ShadingMode::phong) {
+    const glm::vec3 p = interpolate(frame.world_position, e.vertex, b);
+    const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, e.vertex, b));
+    return shade_textured_pixel(frame, frame.materials[e.material], e.vertex, b, barycentrics(e, dx + 1, dy),
+                                barycentrics(e, dx, dy + 1), p, n, e.back_face);
+  }
+  const glm::vec3 lit = e.shading == ShadingMode::flat
+                            ? e.flat_color
+                            : interpolate(e.back_face ? frame.color_back : frame.color_front, e.vertex, b);
+  const glm::vec4 base = base_color(frame, e, dx, dy);
+  return {lit * glm::vec3(base), base.w};
+}
+
+}  // namespace valgus::raster
