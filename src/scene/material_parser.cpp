@@ -48,8 +48,19 @@ void parse_fresnel(const json::Object& obj, Material& m) {
 
 }  // namespace
 
-Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir) {
+Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir,
+                        MaterialTextureReader& textures) {
   Material m;
+  // A colour or factor that may name a texture: with one, the constant is
+  // its "factor", white (1) unless given, so that the texel shows as it is.
+  const auto textured_color = [&](const json::Node& n, TextureSlot slot) {
+    const auto c = textures.read(n, slot, m);
+    return c ? color(*c) : glm::vec3(1);
+  };
+  const auto textured_factor = [&](const json::Node& n, TextureSlot slot) {
+    const auto f = textures.read(n, slot, m);
+    return f ? unit_interval(*f) : 1.0f;
+  };
   m.name = name;
   if (node.is_object()) {
     // toon, gooch and map keep the Phong material terms (k_a, k_d, k_s, n).
@@ -67,8 +78,8 @@ Material parse_material(const json::Node& node, const std::string& name, const s
     case ReflectionModel::blinn_phong: {
       const json::Object obj(node, {"model", "ambient", "diffuse", "specular", "shininess", "emission",
                                     "double_sided", "mirror", "transmission", "ior", "toon", "gooch", "map", "art"});
-      if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
-      if (auto n = obj.get("specular")) m.specular = color(*n);
+      if (auto n = obj.get("diffuse")) m.diffuse = textured_color(*n, TextureSlot::base_color);
+      if (auto n = obj.get("specular")) m.specular = textured_color(*n, TextureSlot::specular);
       if (auto n = obj.get("shininess")) m.shininess = scene_values::non_negative(*n);
       if (auto n = obj.get("ior")) m.ior = positive(*n, "index of refraction");
       break;
@@ -77,7 +88,7 @@ Material parse_material(const json::Node& node, const std::string& name, const s
       const json::Object obj(node, {"model", "ambient", "diffuse", "k_d", "k_s", "m", "emission", "double_sided",
                                     "fresnel", "f0", "ior", "metal", "n", "k", "mirror", "transmission"},
                              "for the cook-torrance-1982 model");
-      if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
+      if (auto n = obj.get("diffuse")) m.diffuse = textured_color(*n, TextureSlot::base_color);
       if (auto n = obj.get("m")) m.slope = positive(*n, "the rms slope m");
       const auto k_d = obj.get("k_d"), k_s = obj.get("k_s");
       if (k_d) m.k_d = unit_interval(*k_d);
@@ -98,7 +109,7 @@ Material parse_material(const json::Node& node, const std::string& name, const s
                                     "masking", "emission", "double_sided", "fresnel", "f0", "ior", "metal", "n", "k",
                                     "mirror", "transmission"},
                              "for the cook-torrance model");
-      if (auto n = obj.get("diffuse")) m.diffuse = color(*n);
+      if (auto n = obj.get("diffuse")) m.diffuse = textured_color(*n, TextureSlot::base_color);
       m.k_d = 0, m.k_s = 1;  // default: the specular lobe alone, as the model's name promises
       if (auto n = obj.get("k_d")) m.k_d = scene_values::non_negative(*n);
       if (auto n = obj.get("k_s")) m.k_s = scene_values::non_negative(*n);
@@ -112,16 +123,22 @@ Material parse_material(const json::Node& node, const std::string& name, const s
       const json::Object obj(node, {"model", "ambient", "base_color", "metallic", "roughness", "emission",
                                     "double_sided", "mirror", "transmission"},
                              "for the gltf-pbr model");
-      if (auto n = obj.get("base_color")) m.base_color = color(*n);
-      if (auto n = obj.get("metallic")) m.metallic = unit_interval(*n);
-      if (auto n = obj.get("roughness")) m.roughness = unit_interval(*n);
+      if (auto n = obj.get("base_color")) m.base_color = textured_color(*n, TextureSlot::base_color);
+      // One texture holds both, as in glTF: G = roughness, B = metallic.
+      const auto metallic = obj.get("metallic"), roughness = obj.get("roughness");
+      if (metallic) m.metallic = textured_factor(*metallic, TextureSlot::metallic_roughness);
+      const TextureRef metallic_map = m.textures[TextureSlot::metallic_roughness];
+      if (roughness) m.roughness = textured_factor(*roughness, TextureSlot::metallic_roughness);
+      if (metallic_map.present() && roughness && roughness->is_object() &&
+          m.textures[TextureSlot::metallic_roughness].index != metallic_map.index)
+        roughness->fail("metallic and roughness must read the same texture (G = roughness, B = metallic, as glTF)");
       break;
     }
   }
   parse_npr_keys(node, base_dir, m.npr);
   const json::Node& obj = node;
   if (auto n = obj.member("ambient")) m.ambient = color(*n);
-  if (auto n = obj.member("emission")) m.emission = color(*n);
+  if (auto n = obj.member("emission")) m.emission = textured_color(*n, TextureSlot::emissive);
   if (auto n = obj.member("double_sided")) m.double_sided = n->boolean();
   // Whitted's global terms, read by the ray tracer for every model.
   if (auto n = obj.member("mirror")) m.mirror = color(*n);

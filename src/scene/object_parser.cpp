@@ -47,9 +47,10 @@ glm::uvec3 parse_triangle(const json::Node& node, std::size_t vertex_count) {
   return t;
 }
 
-// {"positions": [[x,y,z],...], "triangles": [[i,j,k],...], "normals": [...]}
+// {"positions": [[x,y,z],...], "triangles": [[i,j,k],...], "normals": [...],
+// "uvs": [[u,v],...]}
 MeshFile parse_inline_mesh(const json::Node& node) {
-  const json::Object obj(node, {"positions", "triangles", "normals"});
+  const json::Object obj(node, {"positions", "triangles", "normals", "uvs"});
   MeshFile file;
   Mesh& mesh = file.mesh;
   for (const json::Node& p : obj.required("positions").elements()) mesh.positions.push_back(p.vec3());
@@ -63,6 +64,17 @@ MeshFile parse_inline_mesh(const json::Node& node) {
               " positions (one per position)");
     }
     for (const json::Node& v : normals) mesh.normals.push_back(scene_values::direction(v));
+  }
+  if (auto n = obj.get("uvs")) {
+    const std::vector<json::Node> uvs = n->elements();
+    if (uvs.size() != mesh.positions.size())
+      n->fail(std::to_string(uvs.size()) + " uvs for " + std::to_string(mesh.positions.size()) +
+              " positions (one per position)");
+    for (const json::Node& uv : uvs) {
+      const std::vector<json::Node> e = uv.elements();
+      if (e.size() != 2) uv.fail("expected [u, v]");
+      mesh.uv0.emplace_back(e[0].number(), e[1].number());
+    }
   }
   return file;
 }
@@ -112,7 +124,19 @@ class ObjectParser {
     } else {
       mesh.fail("expected a mesh file name or an inline mesh object, got " + json::describe_type(mesh.json()));
     }
+    if (material) check_texcoords(*obj.get("material"), scene_.materials[*material], scene_.meshes[object.mesh]);
     scene_.objects.push_back(object);
+  }
+
+  // A scene material's texture read through a UV set the mesh lacks would
+  // show one texel everywhere: an error, as in a glTF file.
+  static void check_texcoords(const json::Node& where, const Material& m, const Mesh& mesh) {
+    for (std::size_t slot = 0; slot < m.textures.slots.size(); ++slot) {
+      const TextureRef& r = m.textures.slots[slot];
+      if (r.present() && (r.texcoord == 0 ? mesh.uv0 : mesh.uv1).empty())
+        where.fail("material \"" + m.name + "\" has a " + texture_slot_name(static_cast<TextureSlot>(slot)) +
+                   " texture on TEXCOORD_" + std::to_string(r.texcoord) + ", which this object's mesh does not have");
+    }
   }
 
   std::uint32_t find_material(const json::Node& node) const {

@@ -66,9 +66,11 @@ Scene parse_scene(const std::string& json_text, const std::string& origin, const
   std::map<std::string, std::uint32_t> names;
   if (auto n = top.get("materials")) {
     check_count(*n, limits::kMaxMaterials, "materials");
+    scene_parts::MaterialTextureReader textures(origin, options, scene.textures);
     for (const auto& [name, node] : n->members()) {
       names.emplace(name, static_cast<std::uint32_t>(scene.materials.size()));
-      scene.materials.push_back(scene_parts::parse_material(node, name, std::filesystem::path(origin).parent_path()));
+      scene.materials.push_back(
+          scene_parts::parse_material(node, name, std::filesystem::path(origin).parent_path(), textures));
     }
   }
   if (auto n = top.get("objects")) {

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
+#include <vector>
 #include <string>
 
 namespace valgus::scene_parts {
@@ -19,7 +21,27 @@ Camera parse_camera(const json::Node& node, const Camera& base, bool animation_k
 CameraAnimation parse_animation(const json::Node& node, const Camera& camera);
 
 Light parse_light(const json::Node& node);
-Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir);
+
+// Material values that name a texture file (material_texture_parser.cpp).
+class MaterialTextureReader {
+ public:
+  // origin: the scene file (textures are found from its folder); textures:
+  // the scene's, which read() appends to.
+  MaterialTextureReader(const std::string& origin, const LoadOptions& options, std::vector<Texture>& textures);
+  // `value` is a constant (returned as it is) or {"texture": file, "factor":
+  // constant, "texcoord", "wrap", "filter"}: the texture then fills `slot`
+  // of m.textures and the "factor" member, if given, is returned.
+  std::optional<json::Node> read(const json::Node& value, TextureSlot slot, Material& m);
+
+ private:
+  const std::string& origin_;
+  const LoadOptions& options_;
+  std::vector<Texture>& textures_;
+  std::map<std::pair<std::string, TextureEncoding>, std::int32_t> cache_;
+};
+
+Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir,
+                        MaterialTextureReader& textures);
 
 // npr_parser.cpp: "model" values toon, gooch, map (false for any other);
 // the material keys "toon", "gooch", "map", "art"; an object's "outline".

@@ -62,8 +62,8 @@ const BadScene kBad[] = {
     {"UnknownMaterialKeyOddName", R"({"materials": {"red metal": {"kd": 1}}})",
      {"materials[\"red metal\"].kd: unknown key"}},
     {"UnknownObjectKey", with_object(R"(, "rotation": [0,0,0])"), {"objects[0].rotation: unknown key"}},
-    {"UnknownInlineMeshKey", R"({"objects": [{"mesh": {"positions": [], "triangles": [], "uvs": []}}]})",
-     {"objects[0].mesh.uvs: unknown key"}},
+    {"UnknownInlineMeshKey", R"({"objects": [{"mesh": {"positions": [], "triangles": [], "texcoords": []}}]})",
+     {"objects[0].mesh.texcoords: unknown key"}},
     // Wrong types, lists where objects belong.
     {"WidthString", R"({"image": {"width": "640"}})", {"image.width: expected an integer, got a string"}},
     {"WidthFraction", R"({"image": {"width": 640.5}})", {"image.width: expected an integer"}},
