@@ -9,6 +9,7 @@
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
 #include "raster/alpha_pass.h"
+#include "raster/textured_pixel.h"
 #include "raster/stylise.h"
 #include "raster/tile_interpolate.h"
 #include "shading/batch.h"
@@ -129,15 +130,28 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
   points.material = ~0u;
 }
 
-template <typename Pixels>
-void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
-  if (points.count == 0) return;
-  light_batch(frame, points.material, points.batch(points.count), points);
+// Writes a lit batch's colours to the pixels its points came from.
+template <typename Points, typename Pixels>
+void put_lit(Points& points, const TileRect& rect, Pixels& out) {
   for (int i = 0; i < points.count; ++i) {
     const int local = points.pixel[i];
     out.put(rect.x0 + local % kTileSize, rect.y0 + local / kTileSize, {points.r[i], points.g[i], points.b[i]});
   }
   points.count = 0;
+}
+
+template <typename Pixels>
+void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
+  if (points.count == 0) return;
+  light_batch(frame, points.material, points.batch(points.count), points);
+  put_lit(points, rect, out);
+}
+
+template <typename Pixels>
+void flush_textured(const Frame& frame, TexturedBatch& batch, const TileRect& rect, Pixels& out) {
+  if (batch.count == 0) return;
+  light_textured_batch(frame, batch);
+  put_lit(batch, rect, out);
 }
 
 template <typename Pixels>
@@ -173,7 +187,18 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         textured = frame.materials[entry.material].textured;
       }
       if (textured) {
-        out.put(x, y, textured_entry_color(frame, entry, x - rect.x0, y - rect.y0));
+        const int dx = x - rect.x0, dy = y - rect.y0;
+        if (!frame.shadows) {
+          out.put(x, y, textured_entry_color(frame, entry, dx, dy));
+          continue;
+        }
+        if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, rect, out);
+        const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));
+        const MaterialFrame& m = frame.materials[entry.material];
+        buf.textured.add(textured_point(frame, m, entry.vertex, b, barycentrics(entry, dx + 1, dy),
+                                        barycentrics(entry, dx, dy + 1), n, entry.back_face),
+                         m.model, interpolate(frame.world_position, entry.vertex, b), geometric_normal(frame, entry),
+                         static_cast<std::uint32_t>(y * frame.width + x), static_cast<std::uint16_t>(dy * kTileSize + dx));
         continue;
       }
       const glm::vec3 p = interpolate(frame.world_position, entry.vertex, b);
@@ -189,6 +214,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
     }
   }
   flush(frame, phong, rect, out);
+  flush_textured(frame, buf.textured, rect, out);
   if (frame.stylised) stylise_tile(frame, buf, rect, out);
   if (!buf.blend.empty()) blend_tile(frame, buf, rect, out);
 }

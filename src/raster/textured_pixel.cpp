@@ -53,9 +53,9 @@ glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, co
   return base;
 }
 
-glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
-                               const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
-                               const glm::vec3& n_front, bool back_face) {
+TexturedPoint textured_point(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                             const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& n_front,
+                             bool back_face) {
   const Material& m = *material.material;
   const MaterialTextures& maps = m.textures;
   const PixelUV uv{frame, vertex, b, b_dx, b_dy};
@@ -83,8 +83,14 @@ glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material
   if (const TextureRef& r = maps[TextureSlot::normal]; r.present())
     n = mapped_normal(n_front, at(frame.world_tangent, vertex, b), uv.sample(r), r.scale);
   if (back_face) n = -n;
-  const glm::vec3 v = glm::normalize(frame.eye - p);
-  return {shading::illuminate(material.model, s, frame.lights, p, n, v), base.w};
+  return {s, n, base.w};
+}
+
+glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                               const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
+                               const glm::vec3& n_front, bool back_face) {
+  const TexturedPoint t = textured_point(frame, material, vertex, b, b_dx, b_dy, n_front, back_face);
+  return {shading::illuminate(material.model, t.terms, frame.lights, p, t.n, glm::normalize(frame.eye - p)), t.alpha};
 }
 
 }  // namespace valgus::raster

@@ -16,7 +16,18 @@ namespace valgus::raster {
 // pixel on), whose differences give d(uv)/dx and d(uv)/dy. n: the
 // interpolated unit normal on the front side; back_face: the pixel sees the
 // back (double-sided), where normal, tangent and bitangent all turn over.
-// Returns the lit colour and the pixel's alpha (as pixel_base_color's).
+// What a textured pixel is lit with: the material's terms modulated by its
+// maps, the (normal-mapped, visible-side) normal, and its alpha.
+struct TexturedPoint {
+  shading::SurfaceTerms terms;
+  glm::vec3 n;
+  float alpha;
+};
+TexturedPoint textured_point(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                             const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& n,
+                             bool back_face);
+
+// Returns the lit colour (unshadowed) and the pixel's alpha (as pixel_base_color's).
 glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                                const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
                                const glm::vec3& n, bool back_face);

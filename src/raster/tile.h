@@ -8,6 +8,7 @@
 #include "raster/setup.h"
 #include "raster/transform.h"
 #include "raster/shadowed_lighting.h"
+#include "raster/textured_shadows.h"
 #include "shading/batch.h"
 
 #include <cstdint>
@@ -99,6 +100,7 @@ struct TileBuffers {
   std::vector<TileEntry> entries;
   std::vector<BlendTriangle> blend;  // in submission order until sorted back to front
   PhongPoints phong;
+  TexturedBatch textured;  // textured Phong pixels awaiting their shadow query
   std::uint32_t flat_entry[kTileSize * kTileSize];  // the entry each point of a flat batch lights
   float color[kTileSize * kTileSize * 3];  // shaded linear RGB, for 8-bit output
 };
