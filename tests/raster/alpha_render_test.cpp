@@ -150,13 +150,8 @@ TEST(AlphaRender, BaseColourTextureInEveryShadingMode) {
     Light l;
     l.direction = {0, 0, -1};
     s.lights.push_back(l);
-    Material m;
-    m.ambient = m.specular = glm::vec3(0);
-    m.diffuse = glm::vec3(1);
-    m.textures[TextureSlot::base_color].index = 0;
-    s.materials.push_back(m);
-    add_triangles(s, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}, 0, mode);
-    s.meshes.back().uv0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    s.materials.push_back(testing::textured_diffuse());
+    testing::add_textured_quad(s, 0, mode);
     std::vector<float> texels;
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i) texels.push_back(float(1 + i + 4 * j) / 16);

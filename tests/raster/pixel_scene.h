@@ -37,6 +37,17 @@ inline Material emissive(glm::vec3 e) {
   return m;
 }
 
+// A Lambertian material (k_d = 1, no ambient or specular) whose base colour
+// is texture 0: under a white light along -z, a quad facing +z shows each
+// texel as it is.
+inline Material textured_diffuse() {
+  Material m;
+  m.ambient = m.specular = glm::vec3(0);
+  m.diffuse = glm::vec3(1);
+  m.textures[TextureSlot::base_color].index = 0;
+  return m;
+}
+
 // Adds a mesh of the given triangles (flat normals +z) as one object.
 inline void add_triangles(Scene& s, const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& tris,
                           std::uint32_t material, ShadingMode mode = ShadingMode::flat) {
@@ -50,6 +61,13 @@ inline void add_triangles(Scene& s, const std::vector<glm::vec3>& positions, con
   o.material = material;
   o.shading = mode;
   s.objects.push_back(o);
+}
+
+// The quad [-1, 1]^2 on z = 0 (filling the image) with TEXCOORD_0
+// (u, v) = ((x + 1) / 2, (1 - y) / 2): pixel (X, Y) at uv = (X, Y) / size.
+inline void add_textured_quad(Scene& s, std::uint32_t material, ShadingMode mode) {
+  add_triangles(s, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}, material, mode);
+  s.meshes.back().uv0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
 }
 
 }  // namespace valgus::testing

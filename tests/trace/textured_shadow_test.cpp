@@ -19,15 +19,9 @@ TEST(TexturedShadows, HalfTheTexturedQuadInShadow) {
   l.direction = {0, 0, -1};
   l.shadows = true;
   s.lights.push_back(l);
-  Material m;
-  m.ambient = m.specular = glm::vec3(0);
-  m.diffuse = glm::vec3(1);
-  m.textures[TextureSlot::base_color].index = 0;
-  s.materials.push_back(m);
+  s.materials.push_back(testing::textured_diffuse());
   s.materials.push_back(testing::emissive({1, 1, 1}));
-  testing::add_triangles(s, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}, 0,
-                         ShadingMode::phong);
-  s.meshes.back().uv0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  testing::add_textured_quad(s, 0, ShadingMode::phong);
   // The occluder: x in [-10, 0] at z = 2, behind the eye at z = 1, facing
   // the quad (-z).
   testing::add_triangles(s, {{-10, -10, 2}, {0, -10, 2}, {0, 10, 2}, {-10, 10, 2}}, {{0, 2, 1}, {0, 3, 2}}, 1);
