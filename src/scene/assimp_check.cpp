@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <utility>
 
 namespace valgus {
 namespace {
@@ -81,15 +82,17 @@ void check_mtl(const std::string& mtl, const LoadOptions& options) {
   });
 }
 
-void check_estimate(const std::string& path, double estimate, const std::string& what, const LoadOptions& options) {
+std::uint64_t check_estimate(const std::string& path, double estimate, const std::string& what,
+                             const LoadOptions& options) {
   if (estimate > static_cast<double>(options.memory_limit())) {
     throw Error(path + ": " + what + " would need about " + format_bytes(static_cast<std::uint64_t>(estimate)) +
                 " to import, more than the memory limit of " + format_bytes(options.memory_limit()) +
                 " (--max-memory)");
   }
+  return static_cast<std::uint64_t>(estimate);
 }
 
-void check_obj(const std::string& path, const std::string& text, const LoadOptions& options) {
+std::uint64_t check_obj(const std::string& path, const std::string& text, const LoadOptions& options) {
   double corners = 0, vertices = 0;
   std::size_t line_no = 0;
   for_each_line(text, [&](std::string_view raw) {
@@ -114,37 +117,38 @@ void check_obj(const std::string& path, const std::string& text, const LoadOptio
       }
     }
   });
-  check_estimate(path, corners * kObjBytesPerCorner + vertices * kObjBytesPerVertex,
-                 std::to_string(static_cast<std::uint64_t>(corners)) + " face corners and " +
-                     std::to_string(static_cast<std::uint64_t>(vertices)) + " vertices",
-                 options);
+  return check_estimate(path, corners * kObjBytesPerCorner + vertices * kObjBytesPerVertex,
+                        std::to_string(static_cast<std::uint64_t>(corners)) + " face corners and " +
+                            std::to_string(static_cast<std::uint64_t>(vertices)) + " vertices",
+                        options);
 }
 
 }  // namespace
 
-std::string check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
+AssimpInput check_assimp_input(const std::string& path, const std::string& ext, const LoadOptions& options) {
   std::string text = read_file(path, options);
   if (ext == ".obj") {
-    check_obj(path, text, options);
-    return text;
+    const std::uint64_t bytes = check_obj(path, text, options);
+    return {std::move(text), bytes};
   }
   std::uint32_t count = 0;
   if (text.size() >= 84) std::memcpy(&count, text.data() + 80, 4);  // little endian on every machine we build for
   // Binary when the size fits the count, as assimp decides (a binary
   // header may well start with "solid").
   if (ext == ".stl" && text.size() >= 84 && text.size() == 84 + 50ull * count) {
-    check_estimate(path, count * kStlBytesPerTriangle, std::to_string(count) + " triangles", options);
-    return text;
+    const std::uint64_t bytes = check_estimate(path, count * kStlBytesPerTriangle, std::to_string(count) + " triangles", options);
+    return {std::move(text), bytes};
   }
   if (ext == ".stl") {
     double facets = 0;
     for (std::size_t at = text.find("facet"); at != std::string::npos; at = text.find("facet", at + 5)) ++facets;
-    check_estimate(path, facets / 2 * kStlBytesPerTriangle,
-                   std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
-    return text;
+    const std::uint64_t bytes = check_estimate(path, facets / 2 * kStlBytesPerTriangle,
+                                               std::to_string(static_cast<std::uint64_t>(facets / 2)) + " facets", options);
+    return {std::move(text), bytes};
   }
-  check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()), options);
-  return text;
+  const std::uint64_t bytes =
+      check_estimate(path, static_cast<double>(text.size()) * kBytesPerFileByte, format_bytes(text.size()), options);
+  return {std::move(text), bytes};
 }
 
 }  // namespace valgus

@@ -5,7 +5,6 @@
 // (scene/file_access.h) and decoded once per (file, encoding, sampler).
 #include "scene/file_access.h"
 #include "scene/scene_parts.h"
-#include "scene/texture_files.h"
 
 namespace valgus::scene_parts {
 namespace {
@@ -43,7 +42,7 @@ Sampler sampler_of(const json::Object& obj) {
 
 MaterialTextureReader::MaterialTextureReader(const std::string& origin, const LoadOptions& options,
                                              std::vector<Texture>& textures)
-    : origin_(origin), options_(options), textures_(textures) {}
+    : origin_(origin), options_(options), textures_(textures), budget_(options, 0) {}
 
 std::optional<json::Node> MaterialTextureReader::read(const json::Node& value, TextureSlot slot, Material& m) {
   if (!value.is_object()) return value;
@@ -65,7 +64,7 @@ std::optional<json::Node> MaterialTextureReader::read(const json::Node& value, T
   if (auto it = cache_.find({key, encoding}); it != cache_.end()) {
     ref.index = it->second;
   } else {
-    textures_.push_back(load_texture(path, nullptr, encoding, sampler, where));
+    textures_.push_back(load_texture(path, nullptr, encoding, sampler, where, budget_));
     cache_.emplace(std::make_pair(key, encoding), ref.index);
   }
   m.textures[slot] = ref;

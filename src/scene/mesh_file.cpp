@@ -71,7 +71,7 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
   if (ext == ".ply") {
     file = read_ply(path, read_file(path, options), options.memory_limit());
   } else if (ext == ".png") {
-    const HeightMap map = read_height_png(path);
+    const HeightMap map = read_height_png(path, options.memory_limit());
     // The grid mesh: a position and a normal per sample, two triangles per cell.
     const double estimate = double(map.samples.size()) * (12 + 12 + 2 * 12);
     if (estimate > double(options.memory_limit()))
@@ -80,15 +80,18 @@ MeshFile read_mesh_file(const std::string& path, const LoadOptions& options) {
     file.mesh = height_field_mesh(map.width, map.height, map.samples);
   } else if (ext == ".gltf" || ext == ".glb") {
     const GltfData data = check_gltf(path, options);
-    GltfTextures textures = read_gltf_textures(path, data);
+    GltfTextures textures = read_gltf_textures(path, data, options);
     AssimpOptions assimp;
     assimp.gltf = true;
     assimp.gltf_extras = &data.extras;
     assimp.gltf_textures = &textures;
     file = import_with_assimp(path, assimp);
   } else {
-    const std::string text = check_assimp_input(path, ext, options);
+    const AssimpInput input = check_assimp_input(path, ext, options);
+    const std::string& text = input.text;
     AssimpOptions assimp;
+    assimp.geometry_bytes = input.geometry_bytes;
+    assimp.load = options;
     assimp.keep_normals = ext != ".stl";
     file = import_with_assimp(path, assimp);
     // File normals win; only computed ones follow the smoothing groups.

@@ -1,6 +1,7 @@
 #pragma once
 // The pieces of parse_scene, one file each.
 #include "scene/json_node.h"
+#include "scene/texture_files.h"
 
 #include <valgus/scene.h>
 #include <valgus/scene_io.h>
@@ -38,6 +39,7 @@ class MaterialTextureReader {
   const LoadOptions& options_;
   std::vector<Texture>& textures_;
   std::map<std::pair<std::string, TextureEncoding>, std::int32_t> cache_;
+  TextureBudget budget_;  // the scene file's textures together, within --max-memory
 };
 
 Material parse_material(const json::Node& node, const std::string& name, const std::filesystem::path& base_dir,

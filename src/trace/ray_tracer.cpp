@@ -42,6 +42,10 @@ struct TileRays {
   std::uint32_t key[kCount];
   std::vector<float> visible;
   std::vector<RTCRay> stream;
+  // Hit h's light visibilities. Without lights `visible` is empty and its
+  // data() may be null: no offset from it (undefined behaviour, caught by
+  // UBSan), and shade reads none.
+  const float* visible_of(int h) const { return visible.empty() ? nullptr : visible.data() + h; }
   static constexpr std::size_t kMaxWave = 16 * kCount;
   std::vector<SecondaryRay> secondary, next;  // this bounce's rays, and those they spawn
 
@@ -145,7 +149,7 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
           }
           const std::size_t first = t.secondary.size();
           t.sum[i] += whitted.shade(t.point[h], t.direction(i), 0, 1.0f, {t.key[h], sample, 0, 0}, c,
-                                    t.visible.data() + h, stride, &t.secondary);
+                                    t.visible_of(h), stride, &t.secondary);
           for (std::size_t r = first; r < t.secondary.size(); ++r) t.secondary[r].pixel = i;
           ++h;
         }
@@ -168,7 +172,7 @@ void RayTracer::Impl::render(const Scene& scene, Image& target, TraceStats* stat
               glm::vec3 L = whitted.background();
               if (h < found && t.index[h] == i) {
                 const std::size_t before = t.next.size();
-                L = whitted.shade(t.point[h], r.dir, r.depth, r.weight, r.key, c, t.visible.data() + h, stride,
+                L = whitted.shade(t.point[h], r.dir, r.depth, r.weight, r.key, c, t.visible_of(h), stride,
                                   before < TileRays::kMaxWave ? &t.next : nullptr);
                 // A child's k scales its parent's radiance: along the path, the product.
                 for (std::size_t j = before; j < t.next.size(); ++j) t.next[j].pixel = r.pixel, t.next[j].k *= r.k;
