@@ -44,16 +44,24 @@ glm::vec3 mapped_normal(const glm::vec3& n, const glm::vec4& tangent, const glm:
 
 }  // namespace
 
-glm::vec3 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
-                               const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
-                               const glm::vec3& n_front, bool back_face) {
+glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                           const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy) {
+  const PixelUV uv{frame, vertex, b, b_dx, b_dy};
+  glm::vec4 base = at(frame.vertex_color, vertex, b);  // COLOR_0 multiplies baseColor (glTF)
+  if (const TextureRef& r = material.material->textures[TextureSlot::base_color]; r.present()) base *= uv.sample(r);
+  base.w *= material.material->alpha;
+  return base;
+}
+
+TexturedPoint textured_point(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                             const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& n_front,
+                             bool back_face) {
   const Material& m = *material.material;
   const MaterialTextures& maps = m.textures;
   const PixelUV uv{frame, vertex, b, b_dx, b_dy};
   shading::SurfaceTerms s = material.terms;
 
-  glm::vec4 base = at(frame.vertex_color, vertex, b);  // COLOR_0 multiplies baseColor (glTF)
-  if (const TextureRef& r = maps[TextureSlot::base_color]; r.present()) base *= uv.sample(r);
+  const glm::vec4 base = pixel_base_color(frame, material, vertex, b, b_dx, b_dy);
   const glm::vec3 base_rgb(base);
   s.k_d *= base_rgb;
   s.microfacet.rho_d *= base_rgb;
@@ -75,8 +83,14 @@ glm::vec3 shade_textured_pixel(const Frame& frame, const MaterialFrame& material
   if (const TextureRef& r = maps[TextureSlot::normal]; r.present())
     n = mapped_normal(n_front, at(frame.world_tangent, vertex, b), uv.sample(r), r.scale);
   if (back_face) n = -n;
-  const glm::vec3 v = glm::normalize(frame.eye - p);
-  return shading::illuminate(material.model, s, frame.lights, p, n, v);
+  return {s, n, base.w};
+}
+
+glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                               const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& p,
+                               const glm::vec3& n_front, bool back_face) {
+  const TexturedPoint t = textured_point(frame, material, vertex, b, b_dx, b_dy, n_front, back_face);
+  return {shading::illuminate(material.model, t.terms, frame.lights, p, t.n, glm::normalize(frame.eye - p)), t.alpha};
 }
 
 }  // namespace valgus::raster
