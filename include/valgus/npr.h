@@ -50,6 +50,12 @@ struct MapStyle {
   int index_every = 5;               // 0: no index contours
   float index_width_px = 2;
   glm::vec3 contour_color{0.15f, 0.08f, 0.03f};
+  // Index contours carry their height as a label, upright, along the line,
+  // which has a gap under it (raster/contour_labels.h).
+  bool labels = true;
+  float label_size_px = 12;     // em size of the label text
+  float label_spacing_px = 300; // least distance between labels of one contour
+  float label_scale = 1;        // label text = height times this (map units)
 };
 
 enum class ArtStyle { none, hatching, halftone };

@@ -17,6 +17,8 @@
 
 namespace valgus::raster {
 
+class ContourLabels;
+
 struct MaterialFrame {
   shading::SurfaceTerms terms;
   ReflectionModel model;
@@ -51,6 +53,7 @@ struct Frame {
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;
   bool stylised = false;  // some material has art or contours: stylise_tile runs
+  ContourLabels* contour_labels = nullptr;  // set when some map labels its index contours
 
   // Vertex stage output, indexed by ObjectFrame::vertex_base + mesh index.
   // Each array exists only if some object's shading mode reads it (empty

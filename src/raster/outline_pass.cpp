@@ -1,6 +1,7 @@
 #include "raster/outline_pass.h"
 
 #include "geometry/feature_edges.h"
+#include "raster/srgb_decode_table.h"
 #include "raster/transform.h"
 
 #include <algorithm>
@@ -147,12 +148,7 @@ void OutlinePass::draw(const Scene& scene, const Frame& frame, Image& image) {
 
 void OutlinePass::draw(const Scene& scene, const Frame& frame, SrgbImage& image) {
   draw_lines(scene, frame);
-  // The linear value of each 8-bit code, decoded once.
-  static const std::array<float, 256> linear = [] {
-    std::array<float, 256> t{};
-    for (int c = 0; c < 256; ++c) t[c] = srgb_decode(float(c) / 255.0f);
-    return t;
-  }();
+  const std::array<float, 256>& linear = srgb_decode_table();
   for (const std::uint32_t i : touched_) {
     Ink& ink = ink_[i];
     std::uint8_t* code = image.rgb.data() + 3 * std::size_t(i);

@@ -4,6 +4,7 @@
 //   then shading of the visible pixels.
 #include <valgus/render.h>
 
+#include "raster/contour_labels.h"
 #include "raster/outline_pass.h"
 #include "raster/pipeline.h"
 #include "raster/resolve.h"
@@ -26,6 +27,8 @@ struct Renderer::Impl {
   tbb::enumerable_thread_specific<std::unique_ptr<TileBuffers>> tile_buffers;
   OutlinePass outlines;
   bool outlined = false;
+  ContourLabels contour_labels;
+  bool labelled = false;
 
   explicit Impl(RenderOptions o)
       : options(o), arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic) {}
@@ -57,8 +60,11 @@ void Renderer::Impl::render(const Scene& scene, Target& target, RenderStats* sta
     pipeline.vertex_stage(scene, camera_view(scene, options.shadows));
     pipeline.setup_stage(grid);
     outlined = outlines.begin(scene);
+    labelled = contour_labels.begin(scene);
+    pipeline.frame.contour_labels = labelled ? &contour_labels : nullptr;
     raster_stage(grid, target);
   });
+  if (labelled) contour_labels.draw(scene, target);
   if (outlined) outlines.draw(scene, pipeline.frame, target);
   if (stats) {
     *stats = {};

@@ -5,6 +5,7 @@
 // from the entry's own barycentric planes evaluated one pixel right and one
 // down, so the derivative is exact for the triangle's plane (no neighbour
 // needed, no seams at tile borders).
+#include "raster/contour_labels.h"
 #include "raster/frame.h"
 #include "raster/tile_interpolate.h"
 #include "shading/halftone.h"
@@ -39,13 +40,11 @@ void stylise_tile(const Frame& frame, const TileBuffers& buf, const TileRect& re
       const glm::vec3 p_x = interpolate(frame.world_position, e.vertex, barycentrics(e, dx + 1, dy));
       const glm::vec3 p_y = interpolate(frame.world_position, e.vertex, barycentrics(e, dx, dy + 1));
       glm::vec3 c = out.get(x, y);
-      if (contours) {
-        const float per_px = std::hypot(p_x.y - p.y, p_y.y - p.y);
-        c = glm::mix(c, style->map.contour_color, shading::contour_coverage(style->map, p.y, per_px));
-      }
       const ArtParams& art = style->art;
-      if (art.style != ArtStyle::none) {
-        const float darkness = 1.0f - std::clamp(shading::luminance(c), 0.0f, 1.0f);
+      // The art styles turn a shaded colour into ink on paper.
+      auto draw_art = [&](const glm::vec3& shaded) {
+        if (art.style == ArtStyle::none) return shaded;
+        const float darkness = 1.0f - std::clamp(shading::luminance(shaded), 0.0f, 1.0f);
         float ink;
         if (art.style == ArtStyle::halftone) {
           ink = shading::halftone_coverage(darkness, float(x), float(y), art.cell_px);
@@ -63,9 +62,16 @@ void stylise_tile(const Frame& frame, const TileBuffers& buf, const TileRect& re
                                        shading::TonalArtMap::kLevels - 1);
           ink = shading::TonalArtMap::shared().coverage(darkness, uv.x, uv.y, level);
         }
-        c = glm::mix(art.paper, art.ink, ink);
+        return glm::mix(art.paper, art.ink, ink);
+      };
+      if (contours) {
+        const glm::vec2 gradient(p_x.y - p.y, p_y.y - p.y);
+        // Labels need the colour without contour lines for the gap in the line.
+        if (frame.contour_labels && style->map.labels && style->map.index_every > 0)
+          frame.contour_labels->store(x, y, e.material, p.y, gradient, draw_art(c));
+        c = glm::mix(c, style->map.contour_color, shading::contour_coverage(style->map, p.y, glm::length(gradient)));
       }
-      out.put(x, y, c);
+      out.put(x, y, draw_art(c));
     }
 }
 

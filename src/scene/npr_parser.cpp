@@ -75,7 +75,8 @@ GoochStyle parse_gooch(const json::Node& node) {
 
 MapStyle parse_map(const json::Node& node) {
   const json::Object obj(node, {"ramp", "sun_azimuth", "sun_altitude", "hillshade", "contour_interval",
-                                "contour_width", "index_every", "index_width", "contour_color"});
+                                "contour_width", "index_every", "index_width", "contour_color", "labels", "label_size",
+                                "label_spacing", "label_scale"});
   MapStyle m;
   if (auto n = obj.get("ramp")) {
     m.ramp.clear();
@@ -96,6 +97,10 @@ MapStyle parse_map(const json::Node& node) {
   if (auto n = obj.get("index_every")) m.index_every = integer_in(*n, 0, 1000);
   if (auto n = obj.get("index_width")) m.index_width_px = in_range(*n, 0, 64, false);
   if (auto n = obj.get("contour_color")) m.contour_color = color(*n);
+  if (auto n = obj.get("labels")) m.labels = n->boolean();
+  if (auto n = obj.get("label_size")) m.label_size_px = in_range(*n, 4, 128, false);
+  if (auto n = obj.get("label_spacing")) m.label_spacing_px = in_range(*n, 1, 100000, false);
+  if (auto n = obj.get("label_scale")) m.label_scale = positive(*n);
   return m;
 }
 

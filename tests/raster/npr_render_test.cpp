@@ -2,6 +2,7 @@
 // from closed forms: toon band edges on a sphere, Gooch colours, outline
 // widths on a cube, contour circles on a paraboloid, hatched tone.
 #include "geometry/height_field.h"
+#include "raster/map_scene.h"
 #include "raster/pixel_scene.h"
 #include "shading/gooch.h"
 
@@ -205,24 +206,9 @@ TEST(RasterNpr, ContourCirclesOnAParaboloidAtTheRightRadii) {
       const float x = 2.0f * i / (n - 1) - 1, z = 2.0f * j / (n - 1) - 1;
       samples[j * n + i] = a * (x * x + z * z);
     }
-  Scene s;
-  s.width = s.height = 300;
-  s.camera.eye = {0, 5, 0};
-  s.camera.target = {0, 0, 0};
-  s.camera.up = {0, 0, -1};
-  s.camera.orthographic = true;
-  s.camera.ortho_height = 2;  // 150 pixels per world unit
-  s.camera.near = 1;
-  s.camera.far = 10;
-  Material m;
-  m.npr.model = NprModel::map;
-  m.npr.map.ramp = {{0, glm::vec3(1)}};
-  m.npr.map.hillshade = 0;
-  m.npr.map.contour_interval = 0.1f;
-  m.npr.map.contour_width_px = 1.5f;
-  m.npr.map.index_every = 0;
-  m.npr.map.contour_color = glm::vec3(0);
-  s.materials.push_back(m);
+  Scene s = testing::top_view_map(300, 300, 0.1f);  // 150 pixels per world unit
+  s.materials[0].npr.map.contour_width_px = 1.5f;
+  s.materials[0].npr.map.index_every = 0;
   Mesh mesh = height_field_mesh(n, n, samples);
   for (glm::vec3& p : mesh.positions) p.x *= 2, p.z *= 2;  // back to [-1, 1]
   compute_vertex_normals(mesh, NormalWeighting::unit);
