@@ -8,6 +8,7 @@
 #include "app/frame_range.h"
 #include "app/progress_bar.h"
 #include "app/render_timeout.h"
+#include "app/style_overrides.h"
 #include "io/input_file.h"
 #include "raster/shadow_maps.h"
 #include "trace/embree_visibility.h"
@@ -70,6 +71,7 @@ struct RenderArgs {
   std::string orbit, eye, target, up;
   float fov = 0;
   std::string format;  // for -o -
+  StyleOverrides styles;
 };
 
 // "X,Y,Z" (or "AZ,EL" for n = 2) as numbers; misuse of `option` otherwise.
@@ -296,6 +298,7 @@ void run(const RenderArgs& args) {
   const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
   RenderTimeout timeout(args.timeout_s);
   Scene scene = load_input(args, options);
+  args.styles.apply(scene);
   const bool ray = args.renderer == "ray";
   check_image_memory(output, scene, linear || ray, options);  // the ray tracer renders floats
 
@@ -436,6 +439,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
       ->check(CLI::Range(0, kMaxTraceDepth));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no \"wrote ...\" line");
+  args->styles.add_options(*cmd);
   cmd->callback([args] { run(*args); });
 }
 
