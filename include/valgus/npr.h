@@ -78,9 +78,15 @@ struct NprStyle {
   ArtParams art;
 };
 
-// Outlines drawn after visibility from the mesh's feature edges.
+// mesh: the mesh's feature edges drawn as lines (hidden lines possible);
+// screen: discontinuities of the frame's depth, normal and object-id
+// buffers (faster, visible edges only).
+enum class OutlineMethod { mesh, screen };
+
+// Outlines drawn after visibility.
 struct OutlineStyle {
   bool enabled = false;
+  OutlineMethod method = OutlineMethod::mesh;
   float width_px = 1.5f;
   glm::vec3 color{0, 0, 0};
   bool silhouette = true, crease = true, boundary = true;
@@ -91,6 +97,9 @@ struct OutlineStyle {
   // surface's (pushed back by its depth slope over the line's reach) times
   // (1 + depth_tolerance).
   float depth_tolerance = 0.002f;
+  // Screen method: a depth discontinuity where each pixel's tangent plane
+  // misses its neighbour's point by more than this fraction of its distance.
+  float depth_jump = 0.02f;
 };
 
 }  // namespace valgus

@@ -59,6 +59,11 @@ void StyleOverrides::add_options(CLI::App& cmd) {
   cmd.add_option("--outline-hidden", outline_hidden, "hidden lines: none (default) or dashed")
       ->check(CLI::IsMember({"none", "dashed"}))
       ->group(group);
+  cmd.add_option("--outline-method", outline_method,
+                 "mesh (default: the mesh's edges, hidden lines possible) or screen (depth, normal and object-id "
+                 "discontinuities, faster)")
+      ->check(CLI::IsMember({"mesh", "screen"}))
+      ->group(group);
 }
 
 void StyleOverrides::apply(Scene& scene) const {
@@ -73,7 +78,7 @@ void StyleOverrides::apply(Scene& scene) const {
     if (!art.empty()) m.npr.art.style = art == "hatching" ? ArtStyle::hatching : ArtStyle::halftone;
   }
   const bool any_outline = outline || outline_width > 0 || !outline_color.empty() || !outline_edges.empty() ||
-                           !outline_hidden.empty() || outline_crease_angle >= 0;
+                           !outline_hidden.empty() || !outline_method.empty() || outline_crease_angle >= 0;
   if (!any_outline) return;
   OutlineStyle style;
   style.enabled = true;
@@ -92,10 +97,14 @@ void StyleOverrides::apply(Scene& scene) const {
   }
   if (outline_crease_angle >= 0) style.crease_angle_deg = outline_crease_angle;
   style.hidden_dashed = outline_hidden == "dashed";
+  if (outline_method == "screen") {
+    if (style.hidden_dashed) throw CLI::ValidationError("--outline-hidden", "dashed needs --outline-method mesh");
+    style.method = OutlineMethod::screen;
+  }
   for (Object& o : scene.objects) {
     o.outline = style;
     Mesh& mesh = scene.meshes[o.mesh];
-    if (mesh.edges.empty()) compute_edge_adjacency(mesh);  // once, not per frame
+    if (style.method == OutlineMethod::mesh && mesh.edges.empty()) compute_edge_adjacency(mesh);  // once, not per frame
   }
 }
 

@@ -18,6 +18,7 @@ bool OutlinePass::begin(const Scene& scene) {
   const std::size_t n = std::size_t(width_) * height_;
   depth_.resize(n);
   if (ink_.size() != n) ink_.assign(n, Ink{});
+  screen_on_ = screen_.begin(scene);
   return true;
 }
 
@@ -107,7 +108,7 @@ void OutlinePass::draw_lines(const Scene& scene, const Frame& frame) {
   for (std::uint32_t o = 0; o < scene.objects.size(); ++o) {
     const Object& object = scene.objects[o];
     const OutlineStyle& style = object.outline;
-    if (!style.enabled) continue;
+    if (!style.enabled || style.method != OutlineMethod::mesh) continue;
     const Mesh& mesh = scene.meshes[object.mesh];
     // API users may hand over meshes without adjacency: built for this frame then.
     const std::vector<MeshEdge>* edges = &mesh.edges;
@@ -132,6 +133,27 @@ void OutlinePass::draw_lines(const Scene& scene, const Frame& frame) {
                    style, o, scene.camera);
     }
   }
+  if (screen_on_)
+    screen_.for_each_crossing(scene, frame, depth_, [&](float cx, float cy, std::uint32_t object) {
+      splat(cx, cy, scene.objects[object].outline, object);
+    });
+}
+
+// A line through a crossing between two pixel centres: every pixel within
+// reach is covered clamp(w/2 + 1/2 - distance, 0, 1) (the crossings of a
+// straight edge lie on it one pixel apart, so the union of these discs is
+// the line of width w, as in draw_segment).
+void OutlinePass::splat(float cx, float cy, const OutlineStyle& style, std::uint32_t object) {
+  const float r = 0.5f * style.width_px, reach = r + 0.5f;
+  for (int y = std::max(0, int(std::floor(cy - reach))); y <= std::min(height_ - 1, int(std::ceil(cy + reach))); ++y)
+    for (int x = std::max(0, int(std::floor(cx - reach))); x <= std::min(width_ - 1, int(std::ceil(cx + reach))); ++x) {
+      const float coverage = std::clamp(r + 0.5f - std::hypot(float(x) + 0.5f - cx, float(y) + 0.5f - cy), 0.0f, 1.0f);
+      if (coverage <= 0) continue;
+      const std::size_t i = std::size_t(y) * width_ + x;
+      Ink& ink = ink_[i];
+      if (ink.visible == 0 && ink.hidden == 0) touched_.push_back(static_cast<std::uint32_t>(i));
+      if (coverage > ink.visible) ink.visible = coverage, ink.visible_object = object;
+    }
 }
 
 void OutlinePass::draw(const Scene& scene, const Frame& frame, Image& image) {

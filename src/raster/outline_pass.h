@@ -8,6 +8,7 @@
 // by its slope, as glPolygonOffset does, plus a small relative tolerance). Hidden parts are dropped or,
 // with "hidden": "dashed", drawn dashed.
 #include "raster/frame.h"
+#include "raster/screen_edges.h"
 #include "raster/tile.h"
 
 #include <valgus/image.h>
@@ -23,6 +24,11 @@ class OutlinePass {
   bool begin(const Scene& scene);
   // Keeps a tile's resolved depths (called per tile, tiles in parallel).
   void store_depth(const TileBuffers& buffers, const TileRect& rect);
+  // Keeps a tile's object ids and face normals when some object uses the
+  // screen method (called beside store_depth).
+  void store_ids(const Frame& frame, const TileBuffers& buffers, const TileRect& rect) {
+    if (screen_on_) screen_.store(frame, buffers, rect);
+  }
   // Draws every outlined object's lines into the shaded image.
   void draw(const Scene& scene, const Frame& frame, Image& image);
   void draw(const Scene& scene, const Frame& frame, SrgbImage& image);
@@ -36,6 +42,7 @@ class OutlinePass {
   void draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object, const Camera& camera);
   float eye_depth(float window_z, const Camera& camera) const;
   float offset_depth(int x, int y, float reach) const;
+  void splat(float cx, float cy, const OutlineStyle& style, std::uint32_t object);
 
   int width_ = 0, height_ = 0;
   std::vector<float> depth_;  // window depth of the whole frame
@@ -44,6 +51,8 @@ class OutlinePass {
   std::vector<glm::vec3> normals_;
   std::vector<std::uint8_t> front_;
   std::vector<MeshEdge> scratch_edges_;
+  ScreenEdges screen_;
+  bool screen_on_ = false;
 };
 
 }  // namespace valgus::raster

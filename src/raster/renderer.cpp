@@ -41,7 +41,10 @@ struct Renderer::Impl {
       const TileRect rect = tile_rect(grid, tile);
       rasterize_tile(pipeline.frame, pipeline.chunks, tile, rect, *buffers);
       resolve_tile(pipeline.frame, *buffers, rect, target);
-      if (outlined) outlines.store_depth(*buffers, rect);
+      if (outlined) {
+        outlines.store_depth(*buffers, rect);
+        outlines.store_ids(pipeline.frame, *buffers, rect);
+      }
     });
   }
 

@@ -151,7 +151,7 @@ OutlineStyle parse_outline(const json::Node& node) {
     return o;
   }
   const json::Object obj(node, {"width", "color", "silhouette", "crease", "boundary", "crease_angle", "hidden",
-                                "dash", "depth_tolerance"});
+                                "dash", "depth_tolerance", "method", "depth_jump"});
   if (auto n = obj.get("width")) o.width_px = in_range(*n, 0, 64, true);
   if (auto n = obj.get("color")) o.color = color(*n);
   if (auto n = obj.get("silhouette")) o.silhouette = n->boolean();
@@ -165,6 +165,14 @@ OutlineStyle parse_outline(const json::Node& node) {
   }
   if (auto n = obj.get("dash")) o.dash_px = in_range(*n, 1, 1000, false);
   if (auto n = obj.get("depth_tolerance")) o.depth_tolerance = in_range(*n, 0, 1, false);
+  if (auto n = obj.get("method")) {
+    const std::string m = n->string();
+    if (m == "screen") o.method = OutlineMethod::screen;
+    else if (m != "mesh") n->fail("expected \"mesh\" or \"screen\", got \"" + m + "\"");
+  }
+  if (auto n = obj.get("depth_jump")) o.depth_jump = in_range(*n, 0, 1, true);
+  if (o.method == OutlineMethod::screen && o.hidden_dashed)
+    obj.get("hidden")->fail("hidden lines need \"method\": \"mesh\" (the screen method finds visible edges only)");
   return o;
 }
 

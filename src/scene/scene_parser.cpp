@@ -78,7 +78,8 @@ Scene parse_scene(const std::string& json_text, const std::string& origin, const
   // Outlines need each outlined mesh's edge adjacency: built once here.
   for (const Object& object : scene.objects) {
     Mesh& mesh = scene.meshes[object.mesh];
-    if (object.outline.enabled && mesh.edges.empty()) compute_edge_adjacency(mesh);
+    if (object.outline.enabled && object.outline.method == OutlineMethod::mesh && mesh.edges.empty())
+      compute_edge_adjacency(mesh);
   }
   return scene;
 }

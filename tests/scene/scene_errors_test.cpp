@@ -209,6 +209,10 @@ const BadScene kBad[] = {
      {"camera.height: only for \"projection\": \"orthographic\""}},
     {"OutlineHiddenValue", with_object(R"(, "outline": {"hidden": "dotted"})"),
      {"objects[0].outline.hidden: expected \"none\" or \"dashed\", got \"dotted\""}},
+    {"OutlineMethodUnknown", with_object(R"(, "outline": {"method": "sobel"})"),
+     {"objects[0].outline.method: expected \"mesh\" or \"screen\", got \"sobel\""}},
+    {"OutlineScreenDashed", with_object(R"(, "outline": {"method": "screen", "hidden": "dashed"})"),
+     {"objects[0].outline.hidden: hidden lines need \"method\": \"mesh\""}},
     {"OutlineZeroWidth", with_object(R"(, "outline": {"width": 0})"),
      {"objects[0].outline.width: must be in (0, 64), got 0"}},
     // Objects and inline meshes.
