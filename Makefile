@@ -36,6 +36,7 @@ bench:
 	@cmake --build $(BUILD) -j $(JOBS)
 	bash bench/run.sh $(BUILD)
 	bash bench/ray_run.sh $(BUILD)
+	bash bench/outline_run.sh $(BUILD)
 
 # make install PREFIX=/opt/valgus (default /usr/local): the command, libvalgus
 # (static and shared), headers, CMake package and pkg-config file.

@@ -25,12 +25,20 @@ bool ScreenEdges::begin(const Scene& scene) {
 }
 
 void ScreenEdges::store(const Frame& frame, const TileBuffers& buffers, const TileRect& rect) {
+  // Neighbouring pixels mostly show the same triangle: its object and
+  // normal are worked out once per run of equal ids.
+  std::uint32_t last = TileBuffers::kEmpty, last_object = kBackground;
+  glm::vec3 last_normal(0);
   for (int y = rect.y0; y < rect.y1; ++y)
     for (int x = rect.x0; x < rect.x1; ++x) {
       const std::size_t i = std::size_t(y) * width_ + x;
       const std::uint32_t id = buffers.id[(y - rect.y0) * kTileSize + (x - rect.x0)];
       if (id == TileBuffers::kEmpty) {
         object_[i] = kBackground;
+        continue;
+      }
+      if (id == last) {
+        object_[i] = last_object, normal_[i] = last_normal;
         continue;
       }
       const TileEntry& e = buffers.entries[id];
@@ -43,8 +51,8 @@ void ScreenEdges::store(const Frame& frame, const TileBuffers& buffers, const Ti
       const glm::vec3 n = glm::cross(p[e.vertex[1] - base] - p[e.vertex[0] - base], p[e.vertex[2] - base] - p[e.vertex[0] - base]);
       const auto o = static_cast<std::uint32_t>(next - 1 - frame.objects.begin());
       const glm::vec3 world = normal_matrix_[o] * n;
-      object_[i] = o;
-      normal_[i] = glm::normalize(e.back_face ? -world : world);
+      last = id, last_object = o, last_normal = glm::normalize(e.back_face ? -world : world);
+      object_[i] = o, normal_[i] = last_normal;
     }
 }
 
@@ -67,10 +75,11 @@ void ScreenEdges::find(const Scene& scene, const Frame& frame, const std::vector
   auto off_plane = [&](std::size_t a, std::size_t b, float tolerance) {
     const glm::vec3& pb = point_[b];
     const glm::vec3 to_b = pb - frame.eye;
-    const float distance = glm::length(to_b);
-    const glm::vec3 u = scene.camera.orthographic ? view_dir : to_b / distance;
     const glm::vec3& n = normal_[a];
-    return std::abs(glm::dot(n, point_[a] - pb)) > tolerance * distance * std::abs(glm::dot(n, u));
+    // |n.u| times the distance: |n.to_b| for a perspective ray (u = to_b / |to_b|).
+    const float along = scene.camera.orthographic ? glm::length(to_b) * std::abs(glm::dot(n, view_dir))
+                                                  : std::abs(glm::dot(n, to_b));
+    return std::abs(glm::dot(n, point_[a] - pb)) > tolerance * along;
   };
   cos_crease_.clear();
   for (const Object& o : scene.objects) cos_crease_.push_back(std::cos(glm::radians(o.outline.crease_angle_deg)));
