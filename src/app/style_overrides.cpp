@@ -40,7 +40,7 @@ void StyleOverrides::add_options(CLI::App& cmd) {
   cmd.add_option("--toon-bands", toon_bands, "with --model toon: N grey bands (default: 2)")
       ->check(CLI::Range(1, 256))
       ->group(group);
-  cmd.add_option("--art", art, "every material drawn as hatching (tonal art maps) or halftone")
+  cmd.add_option("--art", art, "every material drawn as hatching (tonal art maps) or halftone (default: the scene's)")
       ->check(CLI::IsMember({"hatching", "halftone"}))
       ->group(group);
   cmd.add_flag("--outline", outline, "outline every object (silhouettes, creases, boundaries); any --outline-* implies it")

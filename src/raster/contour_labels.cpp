@@ -38,11 +38,12 @@ constexpr float kMarginAlong = 0.35f, kMarginAcross = 0.15f;
 
 }  // namespace
 
-bool ContourLabels::begin(const Scene& scene) {
+bool ContourLabels::begin(const Scene& scene, int width, int height) {
   if (std::none_of(scene.materials.begin(), scene.materials.end(),
                    [](const Material& m) { return labelled_map(m) != nullptr; }))
     return false;
-  width_ = scene.width, height_ = scene.height;
+  width_ = width, height_ = height;
+  pixel_scale_ = float(width) / float(scene.width);
   samples_.assign(std::size_t(width_) * height_, Sample{});
   return true;
 }
@@ -98,7 +99,7 @@ void ContourLabels::place(const Scene& scene) {
       label.centre = glm::vec2(float(x) + 0.5f, float(y) + 0.5f) - distance * p.gradient / slope;
       if (std::any_of(labels_.begin(), labels_.end(), [&](const Label& o) {
             return o.material == p.material && o.level == k &&
-                   glm::distance(o.centre, label.centre) < style.label_spacing_px;
+                   glm::distance(o.centre, label.centre) < style.label_spacing_px * pixel_scale_;
           }))
         continue;
       // Along the line: the gradient turned a quarter; upright means read
@@ -111,12 +112,12 @@ void ContourLabels::place(const Scene& scene) {
       label.text = text->second;
       auto width = widths.find(label.text);
       if (width == widths.end())
-        width = widths.emplace(label.text, float(font.width(label.text, style.label_size_px))).first;
-      const float size = style.label_size_px;
+        width = widths.emplace(label.text, float(font.width(label.text, style.label_size_px * pixel_scale_))).first;
+      const float size = style.label_size_px * pixel_scale_;
       label.half_length = 0.5f * width->second + kMarginAlong * size;
       auto cap = caps.find(size);
       if (cap == caps.end()) cap = caps.emplace(size, float(font.cap_height(size))).first;
-      label.half_height = std::max(0.5f * cap->second, 0.5f * style.index_width_px + 0.5f) +
+      label.half_height = std::max(0.5f * cap->second, 0.5f * style.index_width_px * pixel_scale_ + 0.5f) +
                           kMarginAcross * size;
       if (!fits(label, style.contour_interval)) continue;
       // Mark the box, grown by the along-margin, as taken.
@@ -144,8 +145,8 @@ void ContourLabels::paint(const Scene& scene, Pixels& pixels) {
     const MapStyle& style = scene.materials[label.material].npr.map;
     auto mask = glyphs.find(label.text);
     if (mask == glyphs.end())
-      mask = glyphs.emplace(label.text, font.render(label.text, {0, 0}, style.label_size_px, HAlign::centre,
-                                                    VAlign::middle)).first;
+      mask = glyphs.emplace(label.text, font.render(label.text, {0, 0}, style.label_size_px * pixel_scale_,
+                                                    HAlign::centre, VAlign::middle)).first;
     const Coverage& text = mask->second;
     auto sample_text = [&](float X, float Y) {
       const float u = X - 0.5f, v = Y - 0.5f;

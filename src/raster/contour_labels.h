@@ -20,8 +20,9 @@ namespace valgus::raster {
 class ContourLabels {
  public:
   // Whether some map material labels its index contours; if so, sizes and
-  // clears the per-pixel store.
-  bool begin(const Scene& scene);
+  // clears the per-pixel store for a frame of width x height pixels (more
+  // than the image's with supersampling: label sizes and spacing scale along).
+  bool begin(const Scene& scene, int width, int height);
   // One pixel of a labelled map (from stylise_tile; tiles in parallel, each
   // pixel written once).
   void store(int x, int y, std::uint32_t material, float height, glm::vec2 height_per_px, const glm::vec3& base) {
@@ -54,6 +55,7 @@ class ContourLabels {
   void paint(const Scene& scene, Pixels& pixels);
 
   int width_ = 0, height_ = 0;
+  float pixel_scale_ = 1;  // frame pixels per image pixel
   std::vector<Sample> samples_;
   std::vector<std::uint8_t> taken_;  // pixels under a placed label's box
   std::vector<Label> labels_;

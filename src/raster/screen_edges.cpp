@@ -14,9 +14,9 @@ bool screen_outlined(const Object& o) { return o.outline.enabled && o.outline.me
 
 }  // namespace
 
-bool ScreenEdges::begin(const Scene& scene) {
+bool ScreenEdges::begin(const Scene& scene, int width, int height) {
   if (std::none_of(scene.objects.begin(), scene.objects.end(), screen_outlined)) return false;
-  width_ = scene.width, height_ = scene.height;
+  width_ = width, height_ = height;
   const std::size_t n = std::size_t(width_) * height_;
   normal_matrix_.clear();
   for (const Object& o : scene.objects) normal_matrix_.push_back(glm::inverseTranspose(glm::mat3(o.model)));

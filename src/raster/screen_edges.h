@@ -24,7 +24,7 @@ class ScreenEdges {
  public:
   static constexpr std::uint32_t kBackground = ~0u;
   // Whether some outlined object uses the screen method; sizes the buffers.
-  bool begin(const Scene& scene);
+  bool begin(const Scene& scene, int width, int height);  // the frame's pixels
   // Keeps a tile's object ids and face normals (tiles in parallel).
   void store(const Frame& frame, const TileBuffers& buffers, const TileRect& rect);
   // Finds the edges, then calls line(cx, cy, object) for each crossing
