@@ -7,11 +7,10 @@
 #include "app/commands.h"
 #include "app/frame_range.h"
 #include "app/progress_bar.h"
+#include "app/raster_shadows.h"
 #include "app/render_timeout.h"
 #include "app/style_overrides.h"
 #include "io/input_file.h"
-#include "raster/shadow_maps.h"
-#include "trace/embree_visibility.h"
 
 #include <valgus/camera_path.h>
 #include <valgus/error.h>
@@ -47,6 +46,7 @@ struct RenderArgs {
   int width = 0, height = 0;
   int threads = 0;
   int msaa = 0, ssaa = 0;  // 0: the scene's (image.msaa, image.ssaa)
+  bool centroid = false;   // or the scene's image.centroid
   int repeat = 1;
   bool stats_json = false;
   bool exr_half = false;
@@ -143,6 +143,7 @@ Scene load_input(const RenderArgs& args, const LoadOptions& options) {
   if (args.height) scene.height = args.height;
   if (args.msaa) scene.msaa = args.msaa;
   if (args.ssaa) scene.ssaa = args.ssaa;
+  if (args.centroid) scene.centroid = true;
   apply_camera_overrides(scene.camera, view);
   return scene;
 }
@@ -193,51 +194,26 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;  // Linux reports KiB
 }
 
-// The rasterizer's shadows: Embree occlusion rays or the rasterizer's own
-// shadow maps (--shadow-method), handed to the Renderer through
-// RenderOptions (raster/ never includes trace/). update() before each frame:
-// both rebuild only what the scene's changes need (a moving camera refits
-// the maps of directional lights only).
-struct RasterShadows {
-  std::unique_ptr<trace::EmbreeVisibility> rays;
-  std::unique_ptr<raster::ShadowMaps> maps;
-  const shading::LightVisibility* get() const {
-    return rays ? static_cast<const shading::LightVisibility*>(rays.get()) : maps.get();
-  }
-};
-
-RasterShadows raster_shadows(const RenderArgs& args, const Scene& scene, const LoadOptions& options) {
-  bool any = args.shadows;
-  for (const Light& l : scene.lights) any |= l.shadows;
-  RasterShadows shadows;
-  if (!any) return shadows;
-  const bool map = args.shadow_method.empty() ? scene.shadow_method == ShadowMethod::map : args.shadow_method == "map";
-  const int size = args.shadow_map_size ? args.shadow_map_size : scene.shadow_map_size;
-  if (map) {
-    // Float depths: 4 bytes a texel, each map held for the whole frame.
-    const double bytes = 4.0 * size * size * raster::shadow_map_count(scene.lights, args.shadows);
-    if (bytes > static_cast<double>(options.memory_limit()))
-      throw Error("--shadow-map-size: " + std::to_string(raster::shadow_map_count(scene.lights, args.shadows)) +
-                  " shadow maps of " + std::to_string(size) + " x " + std::to_string(size) + " need about " +
-                  format_bytes(static_cast<std::uint64_t>(bytes)) + ", more than the memory limit of " +
-                  format_bytes(options.memory_limit()) + " (--max-memory)");
-    shadows.maps = std::make_unique<raster::ShadowMaps>(args.shadows, size, args.threads);
-  } else {
-    shadows.rays = std::make_unique<trace::EmbreeVisibility>(args.shadows, args.shadow_samples);
-  }
-  return shadows;
+// The process's CPU time so far (all threads, user + system), in ms.
+double cpu_ms() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return t.tv_sec * 1e3 + t.tv_usec * 1e-3; };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
-// Each of `repeat` calls of frame() timed, in ms.
+// Each of `repeat` calls of frame() timed, in ms; `cpu` gains their CPU time.
 template <typename Frame>
-std::vector<double> timed_frames(int repeat, Frame&& frame) {
+std::vector<double> timed_frames(int repeat, double& cpu, Frame&& frame) {
   std::vector<double> ms;
+  const double cpu_start = cpu_ms();
   for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     frame();
     const auto end = std::chrono::steady_clock::now();
     ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
   }
+  cpu += cpu_ms() - cpu_start;
   return ms;
 }
 
@@ -265,7 +241,8 @@ class FrameRenderer {
           TraceOptions{args.threads, args.spp, args.max_depth, args.shadows, args.shadow_samples, progress});
       builds_.embree = true;
     } else {
-      shadows_ = raster_shadows(args, scene, options);
+      shadows_ = raster_shadows({args.shadows, args.shadow_method, args.shadow_map_size, args.shadow_samples, args.threads},
+                                scene, options);
       builds_.embree = shadows_.rays != nullptr;
       builds_.maps = shadows_.maps != nullptr;
       renderer_ = std::make_unique<Renderer>(RenderOptions{args.threads, shadows_.get()});
@@ -276,15 +253,16 @@ class FrameRenderer {
   std::vector<double> render(const Scene& scene, const std::string& output, RenderTimeout& timeout) {
     std::vector<double> ms;
     if (tracer_) {
-      ms = timed_frames(args_.repeat, [&] {
+      ms = timed_frames(args_.repeat, cpu_ms_, [&] {
         tracer_->render(scene, image_, &rays_);
         builds_.scene_builds += rays_.scene_builds;
       });
     } else {
-      if (shadows_.rays) builds_.scene_builds += shadows_.rays->update(scene) ? 1 : 0;
-      if (shadows_.maps) builds_.shadow_maps += shadows_.maps->update(scene);
-      ms = linear_ ? timed_frames(args_.repeat, [&] { renderer_->render(scene, image_, &stats_); })
-                   : timed_frames(args_.repeat, [&] { renderer_->render(scene, srgb_, &stats_); });
+      const auto [scene_builds, maps] = shadows_.update(scene);
+      builds_.scene_builds += scene_builds;
+      builds_.shadow_maps += maps;
+      ms = linear_ ? timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, image_, &stats_); })
+                   : timed_frames(args_.repeat, cpu_ms_, [&] { renderer_->render(scene, srgb_, &stats_); });
     }
     ++frames_done_;
     timeout.start_writing();
@@ -300,6 +278,7 @@ class FrameRenderer {
   const RenderStats& stats() const { return stats_; }
   const TraceStats& rays() const { return rays_; }
   const BuildCounts& builds() const { return builds_; }
+  double cpu_ms() const { return cpu_ms_; }  // of all timed frames
 
  private:
   const RenderArgs& args_;
@@ -314,6 +293,7 @@ class FrameRenderer {
   RenderStats stats_;
   TraceStats rays_;
   BuildCounts builds_;
+  double cpu_ms_ = 0;
 };
 
 void run(const RenderArgs& args) {
@@ -355,6 +335,7 @@ void run(const RenderArgs& args) {
   RenderStats stats;
   TraceStats rays;
   BuildCounts builds;
+  double cpu = 0;
   {
     FrameRenderer renderer(args, options, scene, linear, frames ? range.last - range.first + 1 : 1);
     if (frames) {
@@ -370,6 +351,7 @@ void run(const RenderArgs& args) {
     stats = renderer.stats();
     rays = renderer.rays();
     builds = renderer.builds();
+    cpu = renderer.cpu_ms();
   }
 
   if (to_stdout) {
@@ -405,7 +387,9 @@ void run(const RenderArgs& args) {
                                    {"triangles", stats.triangles_in},
                                    {"width", scene.width},
                                    {"height", scene.height},
-                                   {"peak_rss_mb", peak_rss_mb()}};
+                                   {"peak_rss_mb", peak_rss_mb()},
+                                   // CPU time per frame, all threads: what a frame costs on a busy machine
+                                   {"cpu_ms", cpu / static_cast<double>(n)}};
     if (ray) {
       std::uint64_t triangles = 0;
       for (const Object& o : scene.objects) triangles += scene.meshes[o.mesh].triangles.size();
@@ -452,6 +436,9 @@ void add_render_command(CLI::App& app) {
                   "rasterizer multisampling: 1, 2, 4, 8 or 16 standard sample positions per pixel, shaded once per "
                   "pixel and triangle (default: the scene's image.msaa, else 1)")
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  cmd->add_flag("--centroid", args->centroid,
+                "with --msaa: shade a partly covered pixel at the mean of its covered samples (GLSL centroid), "
+                "not at the centre extrapolated");
   cmd->add_option("--ssaa", args->ssaa,
                   "rasterizer supersampling: N x N samples per pixel, each shaded, for reference renders "
                   "(default: the scene's image.ssaa, else 1)")
