@@ -50,6 +50,12 @@ struct MapStyle {
   int index_every = 5;               // 0: no index contours
   float index_width_px = 2;
   glm::vec3 contour_color{0.15f, 0.08f, 0.03f};
+  // Index contours carry their height as a label, upright, along the line,
+  // which has a gap under it (raster/contour_labels.h).
+  bool labels = true;
+  float label_size_px = 12;     // em size of the label text
+  float label_spacing_px = 300; // least distance between labels of one contour
+  float label_scale = 1;        // label text = height times this (map units)
 };
 
 enum class ArtStyle { none, hatching, halftone };
@@ -72,9 +78,15 @@ struct NprStyle {
   ArtParams art;
 };
 
-// Outlines drawn after visibility from the mesh's feature edges.
+// mesh: the mesh's feature edges drawn as lines (hidden lines possible);
+// screen: discontinuities of the frame's depth, normal and object-id
+// buffers (faster, visible edges only).
+enum class OutlineMethod { mesh, screen };
+
+// Outlines drawn after visibility.
 struct OutlineStyle {
   bool enabled = false;
+  OutlineMethod method = OutlineMethod::mesh;
   float width_px = 1.5f;
   glm::vec3 color{0, 0, 0};
   bool silhouette = true, crease = true, boundary = true;
@@ -85,6 +97,9 @@ struct OutlineStyle {
   // surface's (pushed back by its depth slope over the line's reach) times
   // (1 + depth_tolerance).
   float depth_tolerance = 0.002f;
+  // Screen method: a depth discontinuity where each pixel's tangent plane
+  // misses its neighbour's point by more than this fraction of its distance.
+  float depth_jump = 0.02f;
 };
 
 }  // namespace valgus

@@ -9,6 +9,7 @@
 #include "app/progress_bar.h"
 #include "app/raster_shadows.h"
 #include "app/render_timeout.h"
+#include "app/style_overrides.h"
 #include "io/input_file.h"
 
 #include <valgus/camera_path.h>
@@ -71,6 +72,7 @@ struct RenderArgs {
   std::string orbit, eye, target, up;
   float fov = 0;
   std::string format;  // for -o -
+  StyleOverrides styles;
 };
 
 // "X,Y,Z" (or "AZ,EL" for n = 2) as numbers; misuse of `option` otherwise.
@@ -321,6 +323,7 @@ void run(const RenderArgs& args) {
   const bool linear = image_format(output) == ImageFormat::exr || args.hdr();
   RenderTimeout timeout(args.timeout_s);
   Scene scene = load_input(args, options);
+  args.styles.apply(scene);
   const bool ray = args.renderer == "ray";
   if (ray && (args.msaa > 1 || args.ssaa > 1))
     throw CLI::ValidationError("--msaa/--ssaa", "anti-aliasing the rasterizer; the ray tracer takes --spp");
@@ -477,6 +480,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--max-depth", args->max_depth, "ray tracer: reflection and refraction bounces (default 8)")
       ->check(CLI::Range(0, kMaxTraceDepth));
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar and no \"wrote ...\" line");
+  args->styles.add_options(*cmd);
   cmd->callback([args] { run(*args); });
 }
 

@@ -17,6 +17,8 @@
 
 namespace valgus::raster {
 
+class ContourLabels;
+
 struct MaterialFrame {
   shading::SurfaceTerms terms;
   ReflectionModel model;
@@ -55,6 +57,7 @@ struct Frame {
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;
   bool stylised = false;  // some material has art or contours: stylise_tile runs
+  ContourLabels* contour_labels = nullptr;  // set when some map labels its index contours
   int samples = 1;        // multisampling (raster/sample_pattern.h); 1: one sample at the pixel centre
   bool centroid = false;  // multisampling: a partly covered pixel is shaded at its covered samples' mean
 

@@ -4,6 +4,7 @@
 //   then shading of the visible pixels.
 #include <valgus/render.h>
 
+#include "raster/contour_labels.h"
 #include "raster/msaa_resolve.h"
 #include "raster/outline_pass.h"
 #include "raster/pipeline.h"
@@ -28,6 +29,8 @@ struct Renderer::Impl {
   tbb::enumerable_thread_specific<std::unique_ptr<TileBuffers>> tile_buffers;
   OutlinePass outlines;
   bool outlined = false;
+  ContourLabels contour_labels;
+  bool labelled = false;
   Image supersampled;  // --ssaa: the frame at N x N times the pixels
 
   explicit Impl(RenderOptions o)
@@ -44,7 +47,10 @@ struct Renderer::Impl {
         resolve_multisampled(pipeline.frame, *buffers, rect, target);
       else
         resolve_tile(pipeline.frame, *buffers, rect, target);
-      if (outlined) outlines.store_depth(*buffers, rect);
+      if (outlined) {
+        outlines.store_depth(*buffers, rect);
+        outlines.store_ids(pipeline.frame, *buffers, rect);
+      }
     });
   }
 
@@ -71,8 +77,11 @@ void Renderer::Impl::render_view(const Scene& scene, int width, int height, Targ
     pipeline.frame.centroid = scene.centroid;
     pipeline.setup_stage(grid);
     outlined = outlines.begin(scene, width, height);
+    labelled = contour_labels.begin(scene, width, height);
+    pipeline.frame.contour_labels = labelled ? &contour_labels : nullptr;
     raster_stage(grid, target);
   });
+  if (labelled) contour_labels.draw(scene, target);
   if (outlined) outlines.draw(scene, pipeline.frame, target);
 }
 

@@ -77,7 +77,8 @@ GoochStyle parse_gooch(const json::Node& node) {
 
 MapStyle parse_map(const json::Node& node) {
   const json::Object obj(node, {"ramp", "sun_azimuth", "sun_altitude", "hillshade", "contour_interval",
-                                "contour_width", "index_every", "index_width", "contour_color"});
+                                "contour_width", "index_every", "index_width", "contour_color", "labels", "label_size",
+                                "label_spacing", "label_scale"});
   MapStyle m;
   if (auto n = obj.get("ramp")) {
     m.ramp.clear();
@@ -98,6 +99,10 @@ MapStyle parse_map(const json::Node& node) {
   if (auto n = obj.get("index_every")) m.index_every = integer_in(*n, 0, 1000);
   if (auto n = obj.get("index_width")) m.index_width_px = in_range(*n, 0, 64, false);
   if (auto n = obj.get("contour_color")) m.contour_color = color(*n);
+  if (auto n = obj.get("labels")) m.labels = n->boolean();
+  if (auto n = obj.get("label_size")) m.label_size_px = in_range(*n, 4, 128, false);
+  if (auto n = obj.get("label_spacing")) m.label_spacing_px = in_range(*n, 1, 100000, false);
+  if (auto n = obj.get("label_scale")) m.label_scale = positive(*n);
   return m;
 }
 
@@ -148,7 +153,7 @@ OutlineStyle parse_outline(const json::Node& node) {
     return o;
   }
   const json::Object obj(node, {"width", "color", "silhouette", "crease", "boundary", "crease_angle", "hidden",
-                                "dash", "depth_tolerance"});
+                                "dash", "depth_tolerance", "method", "depth_jump"});
   if (auto n = obj.get("width")) o.width_px = in_range(*n, 0, 64, true);
   if (auto n = obj.get("color")) o.color = color(*n);
   if (auto n = obj.get("silhouette")) o.silhouette = n->boolean();
@@ -162,6 +167,14 @@ OutlineStyle parse_outline(const json::Node& node) {
   }
   if (auto n = obj.get("dash")) o.dash_px = in_range(*n, 1, 1000, false);
   if (auto n = obj.get("depth_tolerance")) o.depth_tolerance = in_range(*n, 0, 1, false);
+  if (auto n = obj.get("method")) {
+    const std::string m = n->string();
+    if (m == "screen") o.method = OutlineMethod::screen;
+    else if (m != "mesh") n->fail("expected \"mesh\" or \"screen\", got \"" + m + "\"");
+  }
+  if (auto n = obj.get("depth_jump")) o.depth_jump = in_range(*n, 0, 1, true);
+  if (o.method == OutlineMethod::screen && o.hidden_dashed)
+    obj.get("hidden")->fail("hidden lines need \"method\": \"mesh\" (the screen method finds visible edges only)");
   return o;
 }
 
