@@ -2,30 +2,37 @@
 
 #include <bit>
 #include <cstdint>
-#include <unordered_map>
+#include <algorithm>
+#include <array>
+#include <numeric>
 
 namespace valgus {
 namespace {
 
-struct PositionHash {
-  std::size_t operator()(const glm::vec3& p) const {
-    std::size_t h = 0;
-    for (int i = 0; i < 3; ++i) {
-      // +0.0f turns -0 into +0, so that equal values hash alike.
-      h = h * 0x9E3779B97F4A7C15ull + std::bit_cast<std::uint32_t>(p[i] + 0.0f);
-    }
-    return h;
-  }
-};
+// A position's bits with -0 made +0, so that equal values compare alike.
+std::array<std::uint32_t, 3> bits_of(const glm::vec3& p) {
+  return {std::bit_cast<std::uint32_t>(p.x + 0.0f), std::bit_cast<std::uint32_t>(p.y + 0.0f),
+          std::bit_cast<std::uint32_t>(p.z + 0.0f)};
+}
 
 }  // namespace
 
+// Sorting the indices by position costs 4 bytes a vertex beside the answer,
+// where a hash map of positions took about 50.
 std::vector<std::uint32_t> identical_position_ids(const std::vector<glm::vec3>& positions) {
-  std::unordered_map<glm::vec3, std::uint32_t, PositionHash> first;
-  first.reserve(positions.size());
+  std::vector<std::uint32_t> order(positions.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const auto ka = bits_of(positions[a]), kb = bits_of(positions[b]);
+    return ka != kb ? ka < kb : a < b;
+  });
   std::vector<std::uint32_t> ids(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    ids[i] = first.emplace(positions[i], static_cast<std::uint32_t>(i)).first->second;
+  for (std::size_t s = 0; s < order.size();) {
+    std::size_t e = s + 1;
+    while (e < order.size() && bits_of(positions[order[e]]) == bits_of(positions[order[s]])) ++e;
+    for (std::size_t r = s; r < e; ++r) ids[order[r]] = order[s];  // the first index of the run
+    s = e;
+  }
   return ids;
 }
 
