@@ -8,7 +8,15 @@
 #include <array>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 namespace valgus::raster {
+namespace {
+
+// Rows per band of the parallel line drawing.
+constexpr int kBandRows = 32;
+
+}  // namespace
 
 bool OutlinePass::begin(const Scene& scene, int width, int height) {
   const bool any = std::any_of(scene.objects.begin(), scene.objects.end(),
@@ -56,7 +64,7 @@ float OutlinePass::eye_depth(float window_z, const Camera& c) const {
 }
 
 void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object,
-                               const Camera& camera) {
+                               const Camera& camera, int row0, int row1, std::vector<std::uint32_t>& touched) {
   // Clip against the near plane z >= -w (the far side needs no clip: beyond
   // far, every surface depth is nearer and the line is hidden).
   const float da = a.z + a.w, db = b.z + b.w;
@@ -70,12 +78,16 @@ void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& sty
   const float r = 0.5f * style.width_px * pixel_scale_;
   const float dash_px = style.dash_px * pixel_scale_;
   const float reach = r + 1.0f;  // coverage reaches r + 1/2 from the centre line
+  if (std::max(p.y, q.y) + reach + 1.0f < float(row0) || std::min(p.y, q.y) - reach - 1.0f > float(row1)) return;
   // Walk the major axis; each column (row) visits a band about the centre line.
   const bool x_major = std::abs(d.x) >= std::abs(d.y);
   const float major0 = x_major ? std::min(p.x, q.x) : std::min(p.y, q.y);
   const float major1 = x_major ? std::max(p.x, q.x) : std::max(p.y, q.y);
   const int size_major = x_major ? width_ : height_, size_minor = x_major ? height_ : width_;
-  const int m0 = std::max(0, int(std::floor(major0 - reach))), m1 = std::min(size_major - 1, int(std::ceil(major1 + reach)));
+  // Rows are major for a y-major line, minor for an x-major one.
+  const int lo_major = x_major ? 0 : row0, hi_major = x_major ? size_major - 1 : row1 - 1;
+  const int lo_minor = x_major ? row0 : 0, hi_minor = x_major ? row1 - 1 : size_minor - 1;
+  const int m0 = std::max(lo_major, int(std::floor(major0 - reach))), m1 = std::min(hi_major, int(std::ceil(major1 + reach)));
   const float slope = x_major ? (d.x != 0 ? d.y / d.x : 0) : (d.y != 0 ? d.x / d.y : 0);
   const float band = reach * std::sqrt(1 + slope * slope) + 1.0f;
   for (int m = m0; m <= m1; ++m) {
@@ -83,7 +95,7 @@ void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& sty
     const float along = std::clamp(mc, major0, major1);
     const float start_major = x_major ? p.x : p.y, start_minor = x_major ? p.y : p.x;
     const float centre = start_minor + (along - start_major) * slope;
-    const int n0 = std::max(0, int(std::floor(centre - band))), n1 = std::min(size_minor - 1, int(std::ceil(centre + band)));
+    const int n0 = std::max(lo_minor, int(std::floor(centre - band))), n1 = std::min(hi_minor, int(std::ceil(centre + band)));
     for (int n = n0; n <= n1; ++n) {
       const int x = x_major ? m : n, y = x_major ? n : m;
       const glm::vec2 c(float(x) + 0.5f - p.x, float(y) + 0.5f - p.y);
@@ -96,7 +108,7 @@ void OutlinePass::draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& sty
       const float surface = offset_depth(x, y, reach);
       const bool visible = line_depth <= eye_depth(surface, camera) * (1.0f + style.depth_tolerance);
       Ink& ink = ink_[i];
-      if (ink.visible == 0 && ink.hidden == 0) touched_.push_back(static_cast<std::uint32_t>(i));
+      if (ink.visible == 0 && ink.hidden == 0) touched.push_back(static_cast<std::uint32_t>(i));
       if (visible) {
         if (coverage > ink.visible) ink.visible = coverage, ink.visible_object = object;
       } else if (style.hidden_dashed && std::fmod(t * len, 2 * dash_px) < dash_px) {
@@ -131,10 +143,24 @@ void OutlinePass::draw_lines(const Scene& scene, const Frame& frame) {
     const glm::mat4& mvp = frame.objects[o].mvp;
     for (const MeshEdge& e : *edges) {
       if (!(classify_edge(e, normals_, front_, cos_threshold) & wanted)) continue;
-      draw_segment(mvp * glm::vec4(mesh.positions[e.v[0]], 1.0f), mvp * glm::vec4(mesh.positions[e.v[1]], 1.0f),
-                   style, o, scene.camera);
+      segments_.push_back({mvp * glm::vec4(mesh.positions[e.v[0]], 1.0f), mvp * glm::vec4(mesh.positions[e.v[1]], 1.0f), o});
     }
   }
+  // Bands of rows drawn in parallel: a pixel lies in one band, so no two
+  // bands write the same ink, and each band draws the segments in the one
+  // order, so every pixel ends as one serial pass would leave it.
+  const int bands = (height_ + kBandRows - 1) / kBandRows;
+  band_touched_.resize(bands);
+  tbb::parallel_for(0, bands, [&](int b) {
+    const int row0 = b * kBandRows, row1 = std::min(height_, row0 + kBandRows);
+    for (const Segment& s : segments_)
+      draw_segment(s.a, s.b, scene.objects[s.object].outline, s.object, scene.camera, row0, row1, band_touched_[b]);
+  });
+  for (std::vector<std::uint32_t>& t : band_touched_) {
+    touched_.insert(touched_.end(), t.begin(), t.end());
+    t.clear();
+  }
+  segments_.clear();
   if (screen_on_)
     screen_.for_each_crossing(scene, frame, depth_, [&](float cx, float cy, std::uint32_t object) {
       splat(cx, cy, scene.objects[object].outline, object);

@@ -41,7 +41,14 @@ class OutlinePass {
     std::uint32_t visible_object = 0, hidden_object = 0;
   };
   void draw_lines(const Scene& scene, const Frame& frame);
-  void draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object, const Camera& camera);
+  // Clip-space ends of one edge to draw, and its object.
+  struct Segment {
+    glm::vec4 a, b;
+    std::uint32_t object;
+  };
+  // Draws the rows [row0, row1) of a segment, listing new pixels in `touched`.
+  void draw_segment(glm::vec4 a, glm::vec4 b, const OutlineStyle& style, std::uint32_t object, const Camera& camera,
+                    int row0, int row1, std::vector<std::uint32_t>& touched);
   float eye_depth(float window_z, const Camera& camera) const;
   float offset_depth(int x, int y, float reach) const;
   void splat(float cx, float cy, const OutlineStyle& style, std::uint32_t object);
@@ -51,6 +58,8 @@ class OutlinePass {
   std::vector<float> depth_;  // window depth of the whole frame
   std::vector<Ink> ink_;
   std::vector<std::uint32_t> touched_;  // pixels with ink, cleared after compositing
+  std::vector<Segment> segments_;       // this frame's classified edges
+  std::vector<std::vector<std::uint32_t>> band_touched_;
   std::vector<glm::vec3> normals_;
   std::vector<std::uint8_t> front_;
   std::vector<MeshEdge> scratch_edges_;

@@ -82,7 +82,8 @@ void Renderer::Impl::render_view(const Scene& scene, int width, int height, Targ
     raster_stage(grid, target);
   });
   if (labelled) contour_labels.draw(scene, target);
-  if (outlined) outlines.draw(scene, pipeline.frame, target);
+  // In the arena: the outline pass draws its bands on the frame's threads.
+  if (outlined) arena.execute([&] { outlines.draw(scene, pipeline.frame, target); });
 }
 
 template <typename Target>
