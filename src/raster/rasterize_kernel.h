@@ -11,6 +11,7 @@
 #include <hwy/highway.h>
 
 #include "raster/alpha_pass.h"
+#include "raster/edge_kernel.h"
 #include "raster/sample_pattern.h"
 #include "raster/tile.h"
 #include "raster/transform.h"
@@ -42,29 +43,46 @@ class BinReader {
     object_ = static_cast<std::size_t>(it - f.objects.begin()) - 1;
   }
 
+  // Which object and mesh triangle an unclipped entry names.
+  struct Located {
+    std::uint32_t object, triangle;
+  };
+  Located locate(std::uint32_t ref) {
+    const std::uint64_t g = chunk_.first + ref;
+    while (object_ + 1 < f_.objects.size() && g >= f_.objects[object_ + 1].triangle_base) ++object_;
+    return {static_cast<std::uint32_t>(object_), static_cast<std::uint32_t>(g - f_.objects[object_].triangle_base)};
+  }
+
   Corners read(std::uint32_t ref) {
-    Corners c;
-    const ScreenVertex* v[3];
     if (ref & kClippedBit) {
       const ClippedTriangle& t = chunk_.clipped[ref & ~kClippedBit];
-      v[0] = &t.v[0], v[1] = &t.v[1], v[2] = &t.v[2];
+      Corners c;
       c.object = t.object;
       c.triangle = t.triangle;
       c.back_face = t.back_face;
       c.bary = &t.bary;
-    } else {
-      const std::uint64_t g = chunk_.first + ref;
-      while (object_ + 1 < f_.objects.size() && g >= f_.objects[object_ + 1].triangle_base) ++object_;
-      const ObjectFrame& o = f_.objects[object_];
-      c.object = static_cast<std::uint32_t>(object_);
-      c.triangle = static_cast<std::uint32_t>(g - o.triangle_base);
-      const glm::uvec3 tri = o.mesh->triangles[c.triangle];
-      const ScreenVertex* screen = f_.screen.data() + o.vertex_base;
-      v[0] = &screen[tri.x], v[1] = &screen[tri.y], v[2] = &screen[tri.z];
-      c.back_face = edge_function(v[0]->x, v[0]->y, v[1]->x, v[1]->y, v[2]->x, v[2]->y) < 0;
-      if (c.back_face) std::swap(v[1], v[2]);
-      c.bary = nullptr;
+      return finish(c, &t.v[0], &t.v[1], &t.v[2]);
     }
+    return read(locate(ref));
+  }
+
+  Corners read(Located at) {
+    const ObjectFrame& o = f_.objects[at.object];
+    Corners c;
+    c.object = at.object;
+    c.triangle = at.triangle;
+    const glm::uvec3 tri = o.mesh->triangles[c.triangle];
+    const ScreenVertex* screen = f_.screen.data() + o.vertex_base;
+    const ScreenVertex *a = &screen[tri.x], *b = &screen[tri.y], *d = &screen[tri.z];
+    c.back_face = edge_function(a->x, a->y, b->x, b->y, d->x, d->y) < 0;
+    if (c.back_face) std::swap(b, d);
+    c.bary = nullptr;
+    return finish(c, a, b, d);
+  }
+
+ private:
+  Corners finish(Corners& c, const ScreenVertex* a, const ScreenVertex* b, const ScreenVertex* d) const {
+    const ScreenVertex* v[3] = {a, b, d};
     for (int k = 0; k < 3; ++k) {
       c.x[k] = v[k]->x;
       c.y[k] = v[k]->y;
@@ -76,7 +94,6 @@ class BinReader {
     return c;
   }
 
- private:
   const Frame& f_;
   const SetupChunk& chunk_;
   std::size_t object_;
@@ -287,6 +304,148 @@ bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect,
   return true;
 }
 
+
+#if HWY_TARGET != HWY_SCALAR
+// Small triangles several at a time (issue 11): most bin entries of a dense
+// mesh are triangles under 64 pixels across whose box within the tile is at
+// most 2 x 2 pixels. For a vector of such entries the vertices are gathered,
+// and the raster order, the box, the coverage of its up to four centres,
+// their depths and the barycentric planes computed lane-wise, with exactly
+// the scalar path's operations: 32-bit edge values (exact at this size),
+// the same double-precision 1 / 2A, dz and planes, the same float depth sums.
+// Only the depth test, which must follow submission order, and the entry
+// stay per triangle. Other entries (clipped, larger, not opaque) take the
+// scalar path in their place in the sequence.
+constexpr int kBatch = 16;
+
+struct SmallBatch {
+  int count;
+  BinReader::Located at[kBatch];
+  alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
+  alignas(64) std::int32_t x0[kBatch], y0[kBatch];
+  alignas(64) float z[4][kBatch];  // at the centres (x0 + (q & 1), y0 + (q >> 1))
+  alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
+  std::uint64_t candidate = 0, fast = 0, back = 0, covered[4] = {};
+};
+
+HWY_INLINE std::uint64_t Bits(DI di, MI m) {
+  std::uint8_t bytes[8] = {};
+  hn::StoreMaskBits(di, m, bytes);
+  std::uint64_t bits;
+  std::memcpy(&bits, bytes, sizeof bits);
+  return bits;
+}
+
+// Lanes [0, b.count) with their vertex indices set and b.candidate marking
+// the unclipped ones.
+void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
+  const DI di;
+  const hn::RebindToFloat<DI> df;
+  const hn::Half<DI> dhi;
+  const hn::Half<decltype(df)> dhf;
+  const hn::Repartition<double, decltype(df)> dd;
+  const std::int32_t* words = reinterpret_cast<const std::int32_t*>(f.screen.data());
+  const float* floats = reinterpret_cast<const float*>(f.screen.data());
+  const VI five = hn::Set(di, 5);
+  const VI i0 = hn::Mul(hn::Load(di, b.vertex[0]), five), i1 = hn::Mul(hn::Load(di, b.vertex[1]), five),
+           i2 = hn::Mul(hn::Load(di, b.vertex[2]), five);
+  VI x0, y0, x1, y1, x2, y2;
+  x0 = hn::GatherIndex(di, words, i0), y0 = hn::GatherIndex(di, words + 1, i0);
+  x1 = hn::GatherIndex(di, words, i1), y1 = hn::GatherIndex(di, words + 1, i1);
+  x2 = hn::GatherIndex(di, words, i2), y2 = hn::GatherIndex(di, words + 1, i2);
+  const VI zero = hn::Zero(di), one = hn::Set(di, 1), half = hn::Set(di, kSubpixel / 2);
+  const MI lanes = hn::FirstN(di, static_cast<std::size_t>(b.count));
+  const VI area = EdgeFunction(x0, y0, x1, y1, x2, y2);
+  const MI back = hn::Lt(area, zero);
+  // Raster order: a back face swaps vertices 1 and 2.
+  const VI rx1 = hn::IfThenElse(back, x2, x1), ry1 = hn::IfThenElse(back, y2, y1);
+  const VI rx2 = hn::IfThenElse(back, x1, x2), ry2 = hn::IfThenElse(back, y1, y2);
+  const VI ri1 = hn::IfThenElse(back, i2, i1), ri2 = hn::IfThenElse(back, i1, i2);
+  const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
+  const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
+  const VI near_limit = hn::Set(di, 64 * kSubpixel);
+  // pixel_box(), then clipped to the tile (end exclusive).
+  const VI bx0 = hn::Max(hn::Set(di, rect.x0),
+                         hn::ShiftRight<kSubpixelBits>(hn::Add(lo_x, hn::Set(di, kSubpixel - 1 - kSubpixel / 2))));
+  const VI by0 = hn::Max(hn::Set(di, rect.y0),
+                         hn::ShiftRight<kSubpixelBits>(hn::Add(lo_y, hn::Set(di, kSubpixel - 1 - kSubpixel / 2))));
+  const VI bx1 = hn::Min(hn::Min(hn::Set(di, f.width - 1), hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, half))),
+                         hn::Set(di, rect.x1 - 1));
+  const VI by1 = hn::Min(hn::Min(hn::Set(di, f.height - 1), hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_y, half))),
+                         hn::Set(di, rect.y1 - 1));
+  const VI w = hn::Sub(bx1, bx0), h = hn::Sub(by1, by0);  // one less than the width and height
+  MI fast = hn::And(hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)),
+                    hn::And(hn::Lt(w, hn::Set(di, 2)), hn::Lt(h, hn::Set(di, 2))));
+  std::uint64_t candidate = b.candidate;
+  fast = hn::And(fast, lanes);
+  b.fast = Bits(di, fast) & candidate;
+  if (!b.fast) return;
+  b.back = Bits(di, back);
+  hn::Store(bx0, di, b.x0);
+  hn::Store(by0, di, b.y0);
+  const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0), half), oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0), half);
+  const EdgeSteps e[3] = {Steps(di, rx1, ry1, rx2, ry2, ox, oy), Steps(di, rx2, ry2, x0, y0, ox, oy),
+                          Steps(di, x0, y0, rx1, ry1, ox, oy)};
+  // Unbiased edge values at the first centre: the biased ones minus the
+  // bias, which is 0 or -1.
+  VI u[3];
+  const VI vx[3] = {x0, rx1, rx2}, vy[3] = {y0, ry1, ry2};
+  for (int k = 0; k < 3; ++k) u[k] = EdgeFunction(vx[(k + 1) % 3], vy[(k + 1) % 3], vx[(k + 2) % 3], vy[(k + 2) % 3], ox, oy);
+  const VI has_right = hn::VecFromMask(di, hn::Eq(w, one)), has_below = hn::VecFromMask(di, hn::Eq(h, one));
+  const VI any = hn::VecFromMask(di, hn::And(hn::Gt(w, hn::Set(di, -1)), hn::Gt(h, hn::Set(di, -1))));
+  // Depth: z0 + float(E1) dz1 + float(E2) dz2, with dz_k = float((z_k - z0) / 2A)
+  // as in rasterize(); 1 / 2A, dz and the planes in double as there.
+  const auto z0 = hn::GatherIndex(df, floats + 2, i0);
+  const auto z1 = hn::GatherIndex(df, floats + 2, ri1), z2 = hn::GatherIndex(df, floats + 2, ri2);
+  const decltype(z0) inv_w[3] = {hn::GatherIndex(df, floats + 3, i0), hn::GatherIndex(df, floats + 3, ri1),
+                                 hn::GatherIndex(df, floats + 3, ri2)};
+  const VI rarea = hn::IfThenElse(back, hn::Neg(area), area);
+  const auto dzr1 = hn::Sub(z1, z0), dzr2 = hn::Sub(z2, z0);
+  const VI tx = hn::Sub(bx0, hn::Set(di, rect.x0)), ty = hn::Sub(by0, hn::Set(di, rect.y0));
+  hn::Vec<decltype(dhf)> dz1h[2], dz2h[2], ch[3][2], gxh[3][2], gyh[3][2];
+  for (int part = 0; part < 2; ++part) {
+    const auto lo_f = [&](auto v) { return part ? hn::UpperHalf(dhf, v) : hn::LowerHalf(dhf, v); };
+    const auto lo_i = [&](VI v) { return part ? hn::UpperHalf(dhi, v) : hn::LowerHalf(dhi, v); };
+    const auto inv_area2 = hn::Div(hn::Set(dd, 1.0), hn::PromoteTo(dd, lo_i(rarea)));
+    dz1h[part] = hn::DemoteTo(dhf, hn::Mul(hn::PromoteTo(dd, lo_f(dzr1)), inv_area2));
+    dz2h[part] = hn::DemoteTo(dhf, hn::Mul(hn::PromoteTo(dd, lo_f(dzr2)), inv_area2));
+    const auto dox = hn::PromoteTo(dd, lo_i(tx)), doy = hn::PromoteTo(dd, lo_i(ty));
+    for (int k = 0; k < 3; ++k) {
+      const auto scale = hn::Mul(inv_area2, hn::PromoteTo(dd, lo_f(inv_w[k])));
+      const auto gx = hn::Mul(hn::PromoteTo(dd, lo_i(e[k].sx)), scale);
+      const auto gy = hn::Mul(hn::PromoteTo(dd, lo_i(e[k].sy)), scale);
+      const auto c = hn::Sub(hn::Sub(hn::Mul(hn::PromoteTo(dd, lo_i(u[k])), scale), hn::Mul(gx, dox)), hn::Mul(gy, doy));
+      ch[k][part] = hn::DemoteTo(dhf, c);
+      gxh[k][part] = hn::DemoteTo(dhf, gx);
+      gyh[k][part] = hn::DemoteTo(dhf, gy);
+    }
+  }
+  const auto dz1 = hn::Combine(df, dz1h[1], dz1h[0]), dz2 = hn::Combine(df, dz2h[1], dz2h[0]);
+  for (int k = 0; k < 3; ++k) {
+    hn::Store(hn::Combine(df, ch[k][1], ch[k][0]), df, b.c[k]);
+    hn::Store(hn::Combine(df, gxh[k][1], gxh[k][0]), df, b.gx[k]);
+    hn::Store(hn::Combine(df, gyh[k][1], gyh[k][0]), df, b.gy[k]);
+  }
+  for (int q = 0; q < 4; ++q) {
+    const int i = q & 1, j = q >> 1;
+    VI at = any;
+    VI biased = zero, un1 = u[1], un2 = u[2];
+    for (int k = 0; k < 3; ++k) {
+      VI ek = e[k].e;
+      if (i) ek = hn::Add(ek, e[k].sx);
+      if (j) ek = hn::Add(ek, e[k].sy);
+      biased = hn::Or(biased, ek);
+    }
+    if (i) at = hn::And(at, has_right), un1 = hn::Add(un1, e[1].sx), un2 = hn::Add(un2, e[2].sx);
+    if (j) at = hn::And(at, has_below), un1 = hn::Add(un1, e[1].sy), un2 = hn::Add(un2, e[2].sy);
+    const MI inside = hn::AndNot(hn::Lt(biased, zero), hn::MaskFromVec(at));
+    b.covered[q] = Bits(di, inside);
+    hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, un1), dz1)), hn::Mul(hn::ConvertTo(df, un2), dz2)), df,
+              b.z[q]);
+  }
+}
+#endif
+
 }  // namespace
 
 void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, int tile, const TileRect& rect,
@@ -298,33 +457,102 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     std::fill_n(buf.depth, kTileSize * kTileSize, 1.0f), std::fill_n(buf.id, kTileSize * kTileSize, TileBuffers::kEmpty);
   buf.entries.clear();
   buf.blend.clear();
-  for (const SetupChunk& chunk : chunks) {
-    if (chunk.bins[tile].empty()) continue;
-    BinReader reader(frame, chunk);
-    for (std::uint32_t ref : chunk.bins[tile]) {
-      const Corners t = reader.read(ref);
-      const ObjectFrame& o = frame.objects[t.object];
-      const std::uint32_t material =
-          o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[t.triangle];
-      const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
-      // Multisampled frames alpha-test MASK per pixel (docs/shading.md, "Alpha").
-      if (const AlphaMode alpha = frame.materials[material].alpha; alpha != AlphaMode::opaque) {
-        const TileEntry entry{o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0)};
-        if (pattern && alpha == AlphaMode::mask)
-          masked_samples(frame, t, entry, rect, *pattern, buf);
-        else
-          alpha_triangle(frame, t, entry, rect, buf);
-        continue;
-      }
-      // Only a triangle that wins a pixel (for now) needs an entry.
-      const auto id = static_cast<std::uint32_t>(buf.entries.size());
-      BaryPlanes planes;
-      if (pattern ? !rasterize_samples(t, id, rect, *pattern, buf.samples, planes)
-                  : !rasterize(t, id, rect, buf.depth, buf.id, &planes))
-        continue;
-      TileEntry& e = buf.entries.emplace_back();
-      e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0)};
+  const auto draw = [&](const Corners& t) {
+    const ObjectFrame& o = frame.objects[t.object];
+    const std::uint32_t material =
+        o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[t.triangle];
+    const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
+    // Multisampled frames alpha-test MASK per pixel (docs/shading.md, "Alpha").
+    if (const AlphaMode alpha = frame.materials[material].alpha; alpha != AlphaMode::opaque) {
+      const TileEntry entry{o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0)};
+      if (pattern && alpha == AlphaMode::mask)
+        masked_samples(frame, t, entry, rect, *pattern, buf);
+      else
+        alpha_triangle(frame, t, entry, rect, buf);
+      return;
     }
+    // Only a triangle that wins a pixel (for now) needs an entry.
+    const auto id = static_cast<std::uint32_t>(buf.entries.size());
+    BaryPlanes planes;
+    if (pattern ? !rasterize_samples(t, id, rect, *pattern, buf.samples, planes)
+                : !rasterize(t, id, rect, buf.depth, buf.id, &planes))
+      return;
+    TileEntry& e = buf.entries.emplace_back();
+    e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0)};
+  };
+  for (const SetupChunk& chunk : chunks) {
+    const std::vector<std::uint32_t>& bin = chunk.bins[tile];
+    if (bin.empty()) continue;
+    BinReader reader(frame, chunk);
+#if HWY_TARGET != HWY_SCALAR
+    if (!pattern && hn::Lanes(DI()) <= kBatch) {
+      const int lanes = static_cast<int>(hn::Lanes(DI()));
+      SmallBatch b;
+      for (std::size_t next = 0; next < bin.size();) {
+        b.count = static_cast<int>(std::min<std::size_t>(lanes, bin.size() - next));
+        b.candidate = 0;
+        for (int l = 0; l < b.count; ++l) {
+          const std::uint32_t ref = bin[next + l];
+          std::uint32_t v[3] = {0, 0, 0};
+          if (!(ref & kClippedBit)) {
+            b.at[l] = reader.locate(ref);
+            const ObjectFrame& o = frame.objects[b.at[l].object];
+            const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[b.at[l].triangle];
+            v[0] = tri.x, v[1] = tri.y, v[2] = tri.z;
+            b.candidate |= std::uint64_t(1) << l;
+          }
+          for (int k = 0; k < 3; ++k) b.vertex[k][l] = static_cast<std::int32_t>(v[k]);
+        }
+        for (int l = b.count; l < lanes; ++l)
+          for (int k = 0; k < 3; ++k) b.vertex[k][l] = 0;
+        b.fast = 0;
+        if (b.candidate) SmallTriangles(frame, rect, b);
+        for (int l = 0; l < b.count; ++l) {
+          const std::uint64_t bit = std::uint64_t(1) << l;
+          if (!(b.fast & bit)) {
+            draw(b.candidate & bit ? reader.read(b.at[l]) : reader.read(bin[next + l]));
+            continue;
+          }
+          const ObjectFrame& o = frame.objects[b.at[l].object];
+          const std::uint32_t material =
+              o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[b.at[l].triangle];
+          if (frame.materials[material].alpha != AlphaMode::opaque) {
+            draw(reader.read(b.at[l]));
+            continue;
+          }
+          const auto id = static_cast<std::uint32_t>(buf.entries.size());
+          bool won = false;
+          for (int q = 0; q < 4; ++q) {
+            if (!(b.covered[q] & bit)) continue;
+            const int index = (b.y0[l] + (q >> 1) - rect.y0) * kTileSize + (b.x0[l] + (q & 1) - rect.x0);
+            if (b.z[q][l] < buf.depth[index]) {
+              buf.depth[index] = b.z[q][l];
+              buf.id[index] = id;
+              won = true;
+            }
+          }
+          if (!won) continue;
+          const bool back = b.back & bit;
+          TileEntry& e = buf.entries.emplace_back();
+          e.shading = o.shading;
+          e.back_face = back;
+          e.material = material;
+          for (int k = 0; k < 3; ++k) {
+            e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);
+            const int j = back && k ? 3 - k : k;  // RasterCorners::source_vertex
+            e.planes.c[j] = b.c[k][l];
+            e.planes.gx[j] = b.gx[k][l];
+            e.planes.gy[j] = b.gy[k][l];
+          }
+          e.bary = nullptr;
+          e.flat_color = glm::vec3(0);
+        }
+        next += static_cast<std::size_t>(b.count);
+      }
+      continue;
+    }
+#endif
+    for (std::uint32_t ref : bin) draw(reader.read(ref));
   }
 }
 
