@@ -308,8 +308,8 @@ bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect,
 #if HWY_TARGET != HWY_SCALAR
 // Small triangles several at a time (issue 11): most bin entries of a dense
 // mesh are triangles under 64 pixels across whose box within the tile is at
-// most 2 x 2 pixels. For a vector of such entries the vertices are gathered,
-// and the raster order, the box, the coverage of its up to four centres,
+// most 4 x 4 pixels. For a vector of such entries the vertices are gathered,
+// and the raster order, the box, the coverage of its up to 16 centres,
 // their depths and the barycentric planes computed lane-wise, with exactly
 // the scalar path's operations: 32-bit edge values (exact at this size),
 // the same double-precision 1 / 2A, dz and planes, the same float depth sums.
@@ -323,9 +323,10 @@ struct SmallBatch {
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
   alignas(64) std::int32_t x0[kBatch], y0[kBatch];
-  alignas(64) float z[4][kBatch];  // at the centres (x0 + (q & 1), y0 + (q >> 1))
+  alignas(64) float z[16][kBatch];  // at the centres (x0 + (q & 3), y0 + (q >> 2))
+  alignas(64) std::int32_t covered[kBatch];  // bit q: centre q is inside
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
-  std::uint64_t candidate = 0, fast = 0, back = 0, covered[4] = {};
+  std::uint64_t candidate = 0, fast = 0, back = 0;
 };
 
 HWY_INLINE std::uint64_t Bits(DI di, MI m) {
@@ -353,7 +354,7 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
   x0 = hn::GatherIndex(di, words, i0), y0 = hn::GatherIndex(di, words + 1, i0);
   x1 = hn::GatherIndex(di, words, i1), y1 = hn::GatherIndex(di, words + 1, i1);
   x2 = hn::GatherIndex(di, words, i2), y2 = hn::GatherIndex(di, words + 1, i2);
-  const VI zero = hn::Zero(di), one = hn::Set(di, 1), half = hn::Set(di, kSubpixel / 2);
+  const VI zero = hn::Zero(di), half = hn::Set(di, kSubpixel / 2);
   const MI lanes = hn::FirstN(di, static_cast<std::size_t>(b.count));
   const VI area = EdgeFunction(x0, y0, x1, y1, x2, y2);
   const MI back = hn::Lt(area, zero);
@@ -375,7 +376,7 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
                          hn::Set(di, rect.y1 - 1));
   const VI w = hn::Sub(bx1, bx0), h = hn::Sub(by1, by0);  // one less than the width and height
   MI fast = hn::And(hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)),
-                    hn::And(hn::Lt(w, hn::Set(di, 2)), hn::Lt(h, hn::Set(di, 2))));
+                    hn::And(hn::Lt(w, hn::Set(di, 4)), hn::Lt(h, hn::Set(di, 4))));
   std::uint64_t candidate = b.candidate;
   fast = hn::And(fast, lanes);
   b.fast = Bits(di, fast) & candidate;
@@ -391,8 +392,6 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
   VI u[3];
   const VI vx[3] = {x0, rx1, rx2}, vy[3] = {y0, ry1, ry2};
   for (int k = 0; k < 3; ++k) u[k] = EdgeFunction(vx[(k + 1) % 3], vy[(k + 1) % 3], vx[(k + 2) % 3], vy[(k + 2) % 3], ox, oy);
-  const VI has_right = hn::VecFromMask(di, hn::Eq(w, one)), has_below = hn::VecFromMask(di, hn::Eq(h, one));
-  const VI any = hn::VecFromMask(di, hn::And(hn::Gt(w, hn::Set(di, -1)), hn::Gt(h, hn::Set(di, -1))));
   // Depth: z0 + float(E1) dz1 + float(E2) dz2, with dz_k = float((z_k - z0) / 2A)
   // as in rasterize(); 1 / 2A, dz and the planes in double as there.
   const auto z0 = hn::GatherIndex(df, floats + 2, i0);
@@ -426,23 +425,28 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
     hn::Store(hn::Combine(df, gxh[k][1], gxh[k][0]), df, b.gx[k]);
     hn::Store(hn::Combine(df, gyh[k][1], gyh[k][0]), df, b.gy[k]);
   }
-  for (int q = 0; q < 4; ++q) {
-    const int i = q & 1, j = q >> 1;
-    VI at = any;
-    VI biased = zero, un1 = u[1], un2 = u[2];
-    for (int k = 0; k < 3; ++k) {
-      VI ek = e[k].e;
-      if (i) ek = hn::Add(ek, e[k].sx);
-      if (j) ek = hn::Add(ek, e[k].sy);
-      biased = hn::Or(biased, ek);
+  // Centres row by row up to the largest box of the batch's lanes.
+  const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w)));
+  const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h)));
+  VI covered = zero;
+  VI row[3] = {e[0].e, e[1].e, e[2].e}, row1 = u[1], row2 = u[2];
+  for (int j = 0; j <= last_j; ++j) {
+    const MI row_in = hn::Gt(h, hn::Set(di, j - 1));
+    VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
+    for (int i = 0; i <= last_i; ++i) {
+      const int q = 4 * j + i;
+      const MI in_box = hn::And(row_in, hn::Gt(w, hn::Set(di, i - 1)));
+      const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
+      covered = hn::Or(covered, hn::IfThenElseZero(inside, hn::Set(di, 1 << q)));
+      hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)), df,
+                b.z[q]);
+      for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
+      at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
     }
-    if (i) at = hn::And(at, has_right), un1 = hn::Add(un1, e[1].sx), un2 = hn::Add(un2, e[2].sx);
-    if (j) at = hn::And(at, has_below), un1 = hn::Add(un1, e[1].sy), un2 = hn::Add(un2, e[2].sy);
-    const MI inside = hn::AndNot(hn::Lt(biased, zero), hn::MaskFromVec(at));
-    b.covered[q] = Bits(di, inside);
-    hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, un1), dz1)), hn::Mul(hn::ConvertTo(df, un2), dz2)), df,
-              b.z[q]);
+    for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
+    row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
   }
+  hn::Store(covered, di, b.covered);
 }
 #endif
 
@@ -522,9 +526,9 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           }
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (int q = 0; q < 4; ++q) {
-            if (!(b.covered[q] & bit)) continue;
-            const int index = (b.y0[l] + (q >> 1) - rect.y0) * kTileSize + (b.x0[l] + (q & 1) - rect.x0);
+          for (auto bits = static_cast<std::uint32_t>(b.covered[l]); bits; bits &= bits - 1) {
+            const int q = std::countr_zero(bits);
+            const int index = (b.y0[l] + (q >> 2) - rect.y0) * kTileSize + (b.x0[l] + (q & 3) - rect.x0);
             if (b.z[q][l] < buf.depth[index]) {
               buf.depth[index] = b.z[q][l];
               buf.id[index] = id;
