@@ -308,8 +308,8 @@ bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect,
 #if HWY_TARGET != HWY_SCALAR
 // Small triangles several at a time (issue 11): most bin entries of a dense
 // mesh are triangles under 64 pixels across whose box within the tile is at
-// most 4 x 4 pixels. For a vector of such entries the vertices are gathered,
-// and the raster order, the box, the coverage of its up to 16 centres,
+// most 8 x 8 pixels. For a vector of such entries the vertices are gathered,
+// and the raster order, the box, the coverage of its up to 64 centres,
 // their depths and the barycentric planes computed lane-wise, with exactly
 // the scalar path's operations: 32-bit edge values (exact at this size),
 // the same double-precision 1 / 2A, dz and planes, the same float depth sums.
@@ -323,8 +323,8 @@ struct SmallBatch {
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
   alignas(64) std::int32_t x0[kBatch], y0[kBatch];
-  alignas(64) float z[16][kBatch];  // at the centres (x0 + (q & 3), y0 + (q >> 2))
-  alignas(64) std::int32_t covered[kBatch];  // bit q: centre q is inside
+  alignas(64) float z[64][kBatch];  // at the centres (x0 + (q & 7), y0 + (q >> 3))
+  alignas(64) std::uint32_t covered[2][kBatch];  // bit q of the pair: centre q is inside
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
   std::uint64_t candidate = 0, fast = 0, back = 0;
 };
@@ -341,6 +341,7 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 // the unclipped ones.
 void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
   const DI di;
+  const DU du;
   const hn::RebindToFloat<DI> df;
   const hn::Half<DI> dhi;
   const hn::Half<decltype(df)> dhf;
@@ -376,7 +377,7 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
                          hn::Set(di, rect.y1 - 1));
   const VI w = hn::Sub(bx1, bx0), h = hn::Sub(by1, by0);  // one less than the width and height
   MI fast = hn::And(hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)),
-                    hn::And(hn::Lt(w, hn::Set(di, 4)), hn::Lt(h, hn::Set(di, 4))));
+                    hn::And(hn::Lt(w, hn::Set(di, 8)), hn::Lt(h, hn::Set(di, 8))));
   std::uint64_t candidate = b.candidate;
   fast = hn::And(fast, lanes);
   b.fast = Bits(di, fast) & candidate;
@@ -428,16 +429,16 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
   // Centres row by row up to the largest box of the batch's lanes.
   const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w)));
   const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h)));
-  VI covered = zero;
+  VI covered[2] = {zero, zero};
   VI row[3] = {e[0].e, e[1].e, e[2].e}, row1 = u[1], row2 = u[2];
   for (int j = 0; j <= last_j; ++j) {
     const MI row_in = hn::Gt(h, hn::Set(di, j - 1));
     VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
     for (int i = 0; i <= last_i; ++i) {
-      const int q = 4 * j + i;
+      const int q = 8 * j + i;
       const MI in_box = hn::And(row_in, hn::Gt(w, hn::Set(di, i - 1)));
       const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
-      covered = hn::Or(covered, hn::IfThenElseZero(inside, hn::Set(di, 1 << q)));
+      covered[q >> 5] = hn::Or(covered[q >> 5], hn::IfThenElseZero(inside, hn::Set(di, std::int32_t(1u << (q & 31)))));
       hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)), df,
                 b.z[q]);
       for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
@@ -446,7 +447,8 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
     for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
     row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
   }
-  hn::Store(covered, di, b.covered);
+  hn::Store(hn::BitCast(du, covered[0]), du, b.covered[0]);
+  hn::Store(hn::BitCast(du, covered[1]), du, b.covered[1]);
 }
 #endif
 
@@ -526,9 +528,9 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           }
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (auto bits = static_cast<std::uint32_t>(b.covered[l]); bits; bits &= bits - 1) {
+          for (std::uint64_t bits = b.covered[0][l] | std::uint64_t(b.covered[1][l]) << 32; bits; bits &= bits - 1) {
             const int q = std::countr_zero(bits);
-            const int index = (b.y0[l] + (q >> 2) - rect.y0) * kTileSize + (b.x0[l] + (q & 3) - rect.x0);
+            const int index = (b.y0[l] + (q >> 3) - rect.y0) * kTileSize + (b.x0[l] + (q & 7) - rect.x0);
             if (b.z[q][l] < buf.depth[index]) {
               buf.depth[index] = b.z[q][l];
               buf.id[index] = id;
