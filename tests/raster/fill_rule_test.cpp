@@ -129,26 +129,36 @@ TEST(RasterFillRule, FanIsWatertight) {
 // that some edges run exactly through pixel centres when the grid lines do.
 // Every pixel centre strictly inside the grid must be drawn exactly once,
 // every one outside never.
-void expect_grid_watertight(int size, int cells, double origin, double pitch, int jitter, unsigned seed) {
-  Scene s = pixel_scene(size);
+struct Grid {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::uvec3> triangles;
+};
+Grid jittered_grid(const Scene& s, int cells, double origin, double pitch, int jitter, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> offset(-jitter, jitter);
-  std::vector<glm::vec3> p;
+  Grid g;
   for (int j = 0; j <= cells; ++j)
     for (int i = 0; i <= cells; ++i) {
       const bool border = i == 0 || j == 0 || i == cells || j == cells;
       const bool on_grid = (i + j) % 3 == 0;
       const double X = origin + pitch * i + (border || on_grid ? 0 : offset(rng) / 256.0);
       const double Y = origin + pitch * j + (border || on_grid ? 0 : offset(rng) / 256.0);
-      p.push_back(at_pixel(s, X, Y));
+      g.positions.push_back(at_pixel(s, X, Y));
     }
-  std::vector<glm::uvec3> tris;
   auto idx = [&](int i, int j) { return static_cast<unsigned>(j * (cells + 1) + i); };
   for (int j = 0; j < cells; ++j)
     for (int i = 0; i < cells; ++i) {
-      tris.push_back({idx(i, j + 1), idx(i + 1, j + 1), idx(i + 1, j)});
-      tris.push_back({idx(i, j + 1), idx(i + 1, j), idx(i, j)});
+      g.triangles.push_back({idx(i, j + 1), idx(i + 1, j + 1), idx(i + 1, j)});
+      g.triangles.push_back({idx(i, j + 1), idx(i + 1, j), idx(i, j)});
     }
+  return g;
+}
+
+void expect_grid_watertight(int size, int cells, double origin, double pitch, int jitter, unsigned seed) {
+  const Scene s = pixel_scene(size);
+  const Grid g = jittered_grid(s, cells, origin, pitch, jitter, seed);
+  const std::vector<glm::vec3>& p = g.positions;
+  const std::vector<glm::uvec3>& tris = g.triangles;
   const std::vector<int> count = coverage_counts(size, p, tris);
   const double lo = origin, hi = origin + pitch * cells;
   for (int y = 0; y < size; ++y)
@@ -172,6 +182,48 @@ TEST(RasterFillRule, SubPixelGridIsWatertight) {
   // tests those against their few centres before binning). The grid starts
   // on a pixel centre and every fourth line runs through centres again.
   expect_grid_watertight(32, 32, 3.5, 0.75, 77, 11);
+}
+
+TEST(RasterFillRule, SmallTrianglesOfOneDrawKeepDepthOrderAndCoverage) {
+  // Many small triangles in one draw reach the rasterizer a vector of bin
+  // entries at a time: each must still cover exactly its pixel centres and
+  // be depth-tested after the ones before it. Two coincident jittered grids
+  // of 2.5-pixel cells over two tiles (red drawn first, green second: equal
+  // depths keep the first, LESS) and, nearer the camera, a blue rectangle of
+  // the same small cells over part of them (wins where it covers). Pixels
+  // within a pixel of a rectangle's border are not judged.
+  const int size = 80;
+  Scene s = pixel_scene(size);
+  s.materials = {emissive({1, 0, 0}), emissive({0, 1, 0}), emissive({0, 0, 1})};
+  const Grid g = jittered_grid(s, 28, 4.5, 2.5, 150, 5);
+  add_triangles(s, g.positions, g.triangles, 0);
+  add_triangles(s, g.positions, g.triangles, 1);
+  // The blue grid at z = 0.2, whose window positions scale by 1 / (1 - z)
+  // about the image centre: its world x = (2X / W - 1)(1 - z) lands on X.
+  const float z = 0.2f;
+  Grid near = jittered_grid(s, 12, 20.25, 2.5, 150, 9);  // window 20.25 .. 50.25
+  for (glm::vec3& v : near.positions) v = {v.x * (1 - z), v.y * (1 - z), z};
+  add_triangles(s, near.positions, near.triangles, 2);
+  const Image image = render(s);
+  const auto within = [](double c, double lo, double hi, double margin) { return c > lo + margin && c < hi - margin; };
+  int red = 0, blue = 0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double cx = x + 0.5, cy = y + 0.5;
+      const glm::vec3 c = image.at(x, y);
+      if (within(cx, 20.25, 50.25, 1) && within(cy, 20.25, 50.25, 1)) {
+        EXPECT_EQ(c, glm::vec3(0, 0, 1)) << x << "," << y;
+        ++blue;
+      } else if (within(cx, 4.5, 74.5, 0) && within(cy, 4.5, 74.5, 0) &&
+                 !(within(cx, 20.25, 50.25, -1) && within(cy, 20.25, 50.25, -1))) {
+        EXPECT_EQ(c, glm::vec3(1, 0, 0)) << x << "," << y;
+        ++red;
+      } else if (!within(cx, 4.5, 74.5, -1) || !within(cy, 4.5, 74.5, -1)) {
+        EXPECT_EQ(c, glm::vec3(0)) << x << "," << y;
+      }
+    }
+  EXPECT_EQ(blue, 28 * 28);  // centres 21.5 .. 48.5
+  EXPECT_GT(red, 3000);      // 70^2 minus the blue square with its border
 }
 
 }  // namespace
