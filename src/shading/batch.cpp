@@ -1,23 +1,14 @@
 // Picks the widest batch kernel the CPU runs (checked once).
 #include "shading/batch.h"
 
+#include "shading/batch_copies.h"
 #include "shading/simd_level.h"
 
 namespace valgus::shading {
 
-void illuminate_batch_avx512(bool, const SurfaceTerms&, std::span<const PreparedLight>, const glm::vec3&,
-                             const PointBatch&);
-void illuminate_batch_avx2(bool, const SurfaceTerms&, std::span<const PreparedLight>, const glm::vec3&,
-                           const PointBatch&);
-void illuminate_batch_baseline(bool, const SurfaceTerms&, std::span<const PreparedLight>, const glm::vec3&,
-                               const PointBatch&);
-
 namespace {
 
-using Kernel = void (*)(bool, const SurfaceTerms&, std::span<const PreparedLight>, const glm::vec3&,
-                        const PointBatch&);
-
-Kernel choose() {
+BatchCopy choose() {
   switch (simd_level()) {
     case SimdLevel::avx512: return illuminate_batch_avx512;
     case SimdLevel::avx2: return illuminate_batch_avx2;
@@ -25,8 +16,8 @@ Kernel choose() {
   }
 }
 
-// The microfacet models, one point at a time through the scalar entry point
-// (reflection.h): one loop per model, chosen once per batch.
+// The Cook-Torrance models, one point at a time through the scalar entry
+// point (reflection.h): one loop per model, chosen once per batch.
 template <ReflectionModel Model>
 void illuminate_points(const SurfaceTerms& s, std::span<const PreparedLight> lights, const glm::vec3& eye,
                        const PointBatch& b) {
@@ -41,14 +32,14 @@ void illuminate_points(const SurfaceTerms& s, std::span<const PreparedLight> lig
 
 void illuminate_batch(ReflectionModel model, const SurfaceTerms& surface, std::span<const PreparedLight> lights,
                       const glm::vec3& eye, const PointBatch& batch) {
-  static const Kernel kernel = choose();
+  static const BatchCopy kernel = choose();
   switch (model) {
     case ReflectionModel::phong:
-    case ReflectionModel::blinn_phong: return kernel(model == ReflectionModel::blinn_phong, surface, lights, eye, batch);
+    case ReflectionModel::blinn_phong:
+    case ReflectionModel::gltf_pbr: return kernel(model, surface, lights, eye, batch);
     case ReflectionModel::cook_torrance_1982:
       return illuminate_points<ReflectionModel::cook_torrance_1982>(surface, lights, eye, batch);
     case ReflectionModel::cook_torrance: return illuminate_points<ReflectionModel::cook_torrance>(surface, lights, eye, batch);
-    case ReflectionModel::gltf_pbr: return illuminate_points<ReflectionModel::gltf_pbr>(surface, lights, eye, batch);
   }
 }
 
