@@ -105,7 +105,7 @@ void blend_samples(const Frame& frame, TileBuffers& buf, const TileRect& rect, c
           started[index] = 1;
           for (int s = 0; s < n; ++s) std::copy_n(samples.sum.data() + 3 * std::size_t(index), 3, c + 3 * s);
         }
-        const glm::vec4 src = textured_entry_color(frame, e, dx, dy);
+        const glm::vec4 src = blend_entry_color(frame, e, rect, dx, dy);
         const float a = std::clamp(src.w, 0.0f, 1.0f);
         for (int s = 0; s < n; ++s)
           if (covered[index] & (1u << s))
@@ -138,6 +138,23 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
                             : interpolate(e.back_face ? frame.color_back : frame.color_front, e.vertex, b);
   const glm::vec4 base = base_color(frame, e, dx, dy);
   return {lit * glm::vec3(base), base.w};
+}
+
+glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy) {
+  if (!frame.shadows || e.shading != ShadingMode::phong) return textured_entry_color(frame, e, dx, dy);
+  const glm::vec3 b = barycentrics(e, dx, dy);
+  const MaterialFrame& m = frame.materials[e.material];
+  const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, e.vertex, b));
+  const TexturedPoint t =
+      textured_point(frame, m, e.vertex, b, barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1), n, e.back_face);
+  // A batch of one: blend pixels are few, and each is shaded once per
+  // covering blend triangle; per thread, so no allocation per pixel.
+  thread_local TexturedBatch one;
+  one.count = 0;
+  one.add(t, m.model, interpolate(frame.world_position, e.vertex, b), geometric_normal(frame, e),
+          static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx), 0);
+  light_textured_batch(frame, one);
+  return {one.r[0], one.g[0], one.b[0], t.alpha};
 }
 
 }  // namespace valgus::raster

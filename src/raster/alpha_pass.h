@@ -39,6 +39,12 @@ void masked_samples(const Frame& frame, const RasterCorners& t, TileEntry entry,
 // vertices times the pixel's base colour (GL_MODULATE, docs/shading.md).
 glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, int dy);
 
+// The same for a blend pixel of the tile `rect`, shadowed as opaque pixels
+// are when the frame has shadows (its Phong pixels through the shadowed
+// textured batch, textured_shadows.h; flat and Gouraud colours already carry
+// their shadows).
+glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy);
+
 // Calls f(x, y, z) for each pixel of the tile whose centre the triangle
 // covers (the rasterizer's edge tests and fill rule), z its window depth.
 template <typename F>
@@ -85,7 +91,7 @@ void blend_tile(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixe
     for_each_covered(tri.corners, rect, [&](int x, int y, float z) {
       const int dx = x - rect.x0, dy = y - rect.y0, index = dy * kTileSize + dx;
       if (!(z < buf.depth[index])) return;
-      const glm::vec4 src = textured_entry_color(frame, e, dx, dy);
+      const glm::vec4 src = blend_entry_color(frame, e, rect, dx, dy);
       const float a = std::clamp(src.w, 0.0f, 1.0f);
       std::uint32_t& id = buf.id[index];
       const glm::vec3 dst = id == TileBuffers::kEmpty ? frame.background : out.get(x, y);

@@ -113,15 +113,6 @@ class TileColors {
   TileRect rect_;
 };
 
-// The unit normal of the triangle's plane on its visible side.
-glm::vec3 geometric_normal(const Frame& frame, const TileEntry& e) {
-  const glm::vec3& p0 = frame.world_position[e.vertex[0]];
-  const glm::vec3 cross = glm::cross(frame.world_position[e.vertex[1]] - p0, frame.world_position[e.vertex[2]] - p0);
-  const float len = glm::length(cross);
-  const glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
-  return e.back_face ? -n : n;
-}
-
 // Flat shading: the lecture's constant shading, one geometric normal per
 // triangle, lit at its centroid (a back face, double-sided, with -n); lit
 // here for the triangles that won pixels, in SIMD batches like Phong pixels.

@@ -2,6 +2,7 @@
 // Perspective-correct interpolation at a pixel of a tile (design.md,
 // Conventions): the entry's barycentric planes, then, for a clipped
 // triangle, the map back into the original triangle.
+#include "raster/frame.h"
 #include "raster/tile.h"
 
 #include <cstdint>
@@ -27,6 +28,16 @@ inline glm::vec3 barycentrics(const TileEntry& entry, int dx, int dy) {
 template <typename T>
 inline T interpolate(const std::vector<T>& values, const std::uint32_t (&v)[3], const glm::vec3& b) {
   return b.x * values[v[0]] + b.y * values[v[1]] + b.z * values[v[2]];
+}
+
+// The unit normal of the entry's triangle plane on its visible side: shadow
+// rays start off the plane along it (trace/ray_offset.h).
+inline glm::vec3 geometric_normal(const Frame& frame, const TileEntry& e) {
+  const glm::vec3& p0 = frame.world_position[e.vertex[0]];
+  const glm::vec3 cross = glm::cross(frame.world_position[e.vertex[1]] - p0, frame.world_position[e.vertex[2]] - p0);
+  const float len = glm::length(cross);
+  const glm::vec3 n = len > 0 ? cross / len : glm::vec3(0, 0, 1);
+  return e.back_face ? -n : n;
 }
 
 }  // namespace valgus::raster

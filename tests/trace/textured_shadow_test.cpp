@@ -13,13 +13,15 @@
 namespace valgus {
 namespace {
 
-TEST(TexturedShadows, HalfTheTexturedQuadInShadow) {
+// The quad under a head-on light, half of it shadowed by an occluder behind
+// the camera, rendered with Embree's shadow rays.
+Image render_half_shadowed(const Material& quad_material) {
   Scene s = testing::pixel_scene(16);
   Light l;
   l.direction = {0, 0, -1};
   l.shadows = true;
   s.lights.push_back(l);
-  s.materials.push_back(testing::textured_diffuse());
+  s.materials.push_back(quad_material);
   s.materials.push_back(testing::emissive({1, 1, 1}));
   testing::add_textured_quad(s, 0, ShadingMode::phong);
   // The occluder: x in [-10, 0] at z = 2, behind the eye at z = 1, facing
@@ -34,11 +36,28 @@ TEST(TexturedShadows, HalfTheTexturedQuadInShadow) {
   shadows.update(s);
   Image image;
   Renderer(RenderOptions{1, &shadows}).render(s, image);
+  return image;
+}
+
+float texel_at(int x, int y) { return float(1 + x / 4 + 4 * (y / 4)) / 16; }
+
+TEST(TexturedShadows, HalfTheTexturedQuadInShadow) {
+  const Image image = render_half_shadowed(testing::textured_diffuse());
   for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) {
-      const float want = x < 8 ? 0.0f : float(1 + x / 4 + 4 * (y / 4)) / 16;
-      ASSERT_FLOAT_EQ(image.at(x, y).x, want) << x << "," << y;
-    }
+    for (int x = 0; x < 16; ++x) ASSERT_FLOAT_EQ(image.at(x, y).x, x < 8 ? 0.0f : texel_at(x, y)) << x << "," << y;
+}
+
+// A BLEND quad of alpha 1/2 over the black background: alpha x its lit
+// colour where the light reaches it, nothing in the shadow (blended pixels
+// are shadowed like opaque ones).
+TEST(TexturedShadows, BlendedQuadInShadow) {
+  Material m = testing::textured_diffuse();
+  m.alpha_mode = AlphaMode::blend;
+  m.alpha = 0.5f;
+  const Image image = render_half_shadowed(m);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      ASSERT_FLOAT_EQ(image.at(x, y).x, x < 8 ? 0.0f : 0.5f * texel_at(x, y)) << x << "," << y;
 }
 
 }  // namespace
