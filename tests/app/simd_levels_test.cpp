@@ -33,9 +33,10 @@ TEST(AppSimdLevels, EveryKernelCopyDrawsTheSamePicture) {
   const bool avx512 = shading::simd_level() >= shading::SimdLevel::avx512;
   // The spheres cut into each other in 4-pixel triangles, so visibility
   // depends on the small-triangle rasterizer's depths.
+  // examples/microfacet: gltf-pbr through the lighting kernel's lanes.
   for (const char* scene : {"examples/demo", "examples/gouraud", "examples/flat", "examples/spot", "examples/near-plane",
-                            "examples/overlap", "examples/shadow-maps", "tests/data/interpenetrating-spheres",
-                            "tests/data/point-light-cube-map"}) {
+                            "examples/overlap", "examples/shadow-maps", "examples/microfacet",
+                            "tests/data/interpenetrating-spheres", "tests/data/point-light-cube-map"}) {
     const std::string base = render_ppm(scene, "baseline", dir);
     ASSERT_GT(base.size(), 1000u) << scene;
     for (const char* level : {"avx2", "avx512"}) {
