@@ -101,16 +101,17 @@ set_source_files_properties(src/shading/batch_avx2.cpp src/raster/vertex_block_a
 # compute the same depths as the baseline copy, bit for bit.
 # The shadow-map lookup likewise, so that its light-space transforms round as
 # the scalar glm arithmetic does.
-set_source_files_properties(src/raster/rasterize_baseline.cpp src/raster/shadow_lookup_baseline.cpp PROPERTIES
+# The Phong run kernel too: its positions and normals are the scalar
+# barycentrics(), interpolate() and glm::normalize() bit for bit.
+set_source_files_properties(src/raster/rasterize_baseline.cpp src/raster/shadow_lookup_baseline.cpp
+  src/raster/phong_run_baseline.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off")
-set_source_files_properties(src/raster/rasterize_avx2.cpp src/raster/shadow_lookup_avx2.cpp PROPERTIES
+set_source_files_properties(src/raster/rasterize_avx2.cpp src/raster/shadow_lookup_avx2.cpp
+  src/raster/phong_run_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-ffp-contract=off")
-set_source_files_properties(src/raster/rasterize_avx512.cpp src/raster/shadow_lookup_avx512.cpp PROPERTIES
+set_source_files_properties(src/raster/rasterize_avx512.cpp src/raster/shadow_lookup_avx512.cpp
+  src/raster/phong_run_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-ffp-contract=off")
-# The tile resolve normalises a batch of normals in one loop, which GCC
-# vectorises only when sqrt need not set errno (its argument, a sum of
-# squares, is never negative; the results are the same).
-set_source_files_properties(src/raster/resolve.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block_avx512.cpp src/raster/srgb_rows_avx512.cpp
   src/raster/setup_block_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")

@@ -9,14 +9,20 @@
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
 #include "raster/alpha_pass.h"
+#include "raster/phong_run.h"
 #include "raster/textured_pixel.h"
 #include "raster/stylise.h"
 #include "raster/tile_interpolate.h"
 #include "shading/batch.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace valgus::raster {
 namespace {
@@ -155,24 +161,58 @@ void put_lit(Points& points, const TileRect& rect, Pixels& out) {
   points.count = 0;
 }
 
-// glm::normalize of the batch's interpolated normals, n / sqrt(n . n) as
-// glm computes it (dot, square root, reciprocal, three products, each
-// correctly rounded), over the arrays at once: the loop vectorises
-// (resolve.cpp is compiled without errno for sqrt), with the same bits as
-// one normalize per pixel, whose square root and division were the
-// per-pixel loop's longest wait.
-void normalize_normals(PhongPoints& points) {
-  for (int i = 0; i < points.count; ++i) {
-    const float x = points.nx[i], y = points.ny[i], z = points.nz[i];
-    const float inv_length = 1.0f / std::sqrt(x * x + y * y + z * z);
-    points.nx[i] = x * inv_length, points.ny[i] = y * inv_length, points.nz[i] = z * inv_length;
+// The end of the run of pixels from x on that share ids[x], at most x1.
+// Runs on a dense mesh end every few pixels, unpredictably: the ids are
+// compared 16 at a time into a bit mask (TileBuffers::id is padded for the
+// reads past a row's end), without a branch per pixel.
+int run_end(const std::uint32_t* ids, int x, int x1) {
+  const std::uint32_t id = ids[x];
+  for (int end = x + 1;;) {
+    std::uint32_t same = 0;
+#if defined(__SSE2__)
+    const __m128i want = _mm_set1_epi32(static_cast<int>(id));
+    for (int k = 0; k < 16; k += 4) {
+      const __m128i four = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + end + k));
+      same |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(four, want)))) << k;
+    }
+#else
+    for (int k = 0; k < 16; ++k) same |= std::uint32_t(ids[end + k] == id) << k;
+#endif
+    same &= (1u << std::min(x1 - end, 16)) - 1;  // the row's pixels only
+    const int length = std::countr_one(same);
+    end += length;
+    if (length < 16) return end;
   }
+}
+
+// Adds the Phong pixels x0 <= x < x1 of row y, all won by entry e, to the
+// batch: world position and unit normal for the whole run at once
+// (phong_run.h: the entry's planes and vertices read once, the same bits as
+// barycentrics(), interpolate() and glm::normalize() per pixel).
+void add_phong_run(const Frame& frame, const TileEntry& e, const TileRect& rect, int x0, int x1, int y,
+                   PhongPoints& points) {
+  const PhongRun run{&e.planes,   e.bary,       frame.world_position.data(), frame.world_normal.data(), e.vertex,
+                     e.back_face, x0 - rect.x0, y - rect.y0,                 x1 - x0};
+  const int first = points.count;
+  interpolate_phong_run(run, points.px + first, points.py + first, points.pz + first, points.nx + first,
+                        points.ny + first, points.nz + first);
+  // Whole groups of 16 (the array is padded): no branch on where the run ends.
+  const int pixel = run.dy * kTileSize + run.dx;
+  for (int j = 0; j < run.count; j += 16)
+    for (int k = 0; k < 16; ++k) points.pixel[first + j + k] = static_cast<std::uint16_t>(pixel + j + k);
+  // Shadow rays start off the triangle's plane (trace/ray_offset.h), so
+  // they need its geometric normal, on the visible side.
+  if (frame.shadows) {
+    const glm::vec3 g = geometric_normal(frame, e);
+    for (int j = 0; j < run.count; ++j)
+      points.set_shadow(first + j, g, static_cast<std::uint32_t>(y * frame.width + x0 + j));
+  }
+  points.count += run.count;
 }
 
 template <typename Pixels>
 void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
   if (points.count == 0) return;
-  normalize_normals(points);
   light_batch(frame, points.material, points.batch(points.count), points);
   put_lit(points, rect, out);
 }
@@ -206,8 +246,8 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         out.put(x, y, entry.flat_color);
         continue;
       }
-      const glm::vec3 b = barycentrics(entry, x - rect.x0, y - rect.y0);
       if (entry.shading == ShadingMode::gouraud) {
+        const glm::vec3 b = barycentrics(entry, x - rect.x0, y - rect.y0);
         out.put(x, y, interpolate(entry.back_face ? frame.color_back : frame.color_front, entry.vertex, b));
         continue;
       }
@@ -223,6 +263,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
           continue;
         }
         if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, rect, out);
+        const glm::vec3 b = barycentrics(entry, dx, dy);
         const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));
         const MaterialFrame& m = frame.materials[entry.material];
         buf.textured.add(textured_point(frame, m, entry.vertex, b, barycentrics(entry, dx + 1, dy),
@@ -231,16 +272,10 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
                          static_cast<std::uint32_t>(y * frame.width + x), static_cast<std::uint16_t>(dy * kTileSize + dx));
         continue;
       }
-      const glm::vec3 p = interpolate(frame.world_position, entry.vertex, b);
-      // Normalised by flush() for the whole batch (negation first: exact).
-      const glm::vec3 n = interpolate(frame.world_normal, entry.vertex, b);
-      const int i = phong.count++;
-      phong.set(i, p, entry.back_face ? -n : n);
-      // Shadow rays start off the triangle's plane (trace/ray_offset.h), so
-      // they need its geometric normal, on the visible side.
-      if (frame.shadows)
-        phong.set_shadow(i, geometric_normal(frame, entry), static_cast<std::uint32_t>(y * frame.width + x));
-      phong.pixel[i] = static_cast<std::uint16_t>((y - rect.y0) * kTileSize + (x - rect.x0));
+      // This pixel and the next ones of the row that the same entry won.
+      const int end = run_end(ids, x, rect.x1);
+      add_phong_run(frame, entry, rect, x, end, y, phong);
+      x = end - 1;
     }
   }
   flush(frame, phong, rect, out);

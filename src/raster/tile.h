@@ -89,7 +89,7 @@ inline TileRect tile_rect(const TileGrid& grid, int tile) {
 // Per-pixel Phong shading gathers the tile's visible points of one material
 // into structure-of-arrays form and lights them SIMD-wide (shading/batch.h).
 struct PhongPoints : shading::PointArrays<kTileSize * kTileSize>, ShadowInputs<kTileSize * kTileSize> {
-  std::uint16_t pixel[kTileSize * kTileSize];  // tile-local pixel index
+  std::uint16_t pixel[kTileSize * kTileSize + 16];  // tile-local pixel index (padded: written 16 at a time)
   int count = 0;
   std::uint32_t material = ~0u;
 };
@@ -97,7 +97,9 @@ struct PhongPoints : shading::PointArrays<kTileSize * kTileSize>, ShadowInputs<k
 struct TileBuffers {
   static constexpr std::uint32_t kEmpty = SampleBuffers::kEmpty;
   float depth[kTileSize * kTileSize];
-  std::uint32_t id[kTileSize * kTileSize];  // index into entries
+  // Index into entries, per pixel; padded by 16 (zeroed once) so that the
+  // resolve may compare a row's ids 16 at a time past its end.
+  std::uint32_t id[kTileSize * kTileSize + 16]{};
   std::vector<TileEntry> entries;
   std::vector<BlendTriangle> blend;  // in submission order until sorted back to front
   PhongPoints phong;

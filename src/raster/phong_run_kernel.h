@@ -1,0 +1,75 @@
+// The Phong run kernel (phong_run.h), written once with Highway and compiled
+// once per instruction set by the phong_run_*.cpp files (with
+// -ffp-contract=off: each product and sum rounded on its own, as the scalar
+// code rounds them); VALGUS_PHONG_RUN_ENTRY names this copy's entry point.
+// No include guard: each including file compiles it for its own target.
+#include <hwy/highway.h>
+
+#include "raster/phong_run.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace valgus::raster::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using D = hn::ScalableTag<float>;
+using V = hn::Vec<D>;
+
+// (b0 a0 + b1 a1) + b2 a2, interpolate()'s order.
+HWY_INLINE V Blend3(V b0, V b1, V b2, float a0, float a1, float a2) {
+  const D d;
+  return hn::Add(hn::Add(hn::Mul(b0, hn::Set(d, a0)), hn::Mul(b1, hn::Set(d, a1))), hn::Mul(b2, hn::Set(d, a2)));
+}
+
+template <bool kClipped>
+void InterpolateRun(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
+  const D d;
+  const std::size_t N = hn::Lanes(d);
+  const BaryPlanes& q = *run.planes;
+  const V fy = hn::Set(d, float(run.dy)), one = hn::Set(d, 1.0f);
+  const glm::vec3 p[3] = {run.positions[run.vertex[0]], run.positions[run.vertex[1]], run.positions[run.vertex[2]]};
+  // A back face's normal turns over (negating each vertex's term first is exact).
+  const float sign = run.back_face ? -1.0f : 1.0f;
+  const glm::vec3 n[3] = {sign * run.normals[run.vertex[0]], sign * run.normals[run.vertex[1]],
+                          sign * run.normals[run.vertex[2]]};
+  for (int j = 0; j < run.count; j += static_cast<int>(N)) {
+    const V fx = hn::Iota(d, float(run.dx + j));  // exact: small integers
+    // barycentrics(): q_k = c_k + gx_k fx + gy_k fy, b_k = q_k / (q0 + q1 + q2).
+    V b[3];
+    for (int k = 0; k < 3; ++k)
+      b[k] = hn::Add(hn::Add(hn::Set(d, q.c[k]), hn::Mul(hn::Set(d, q.gx[k]), fx)), hn::Mul(hn::Set(d, q.gy[k]), fy));
+    const V inv_sum = hn::Div(one, hn::Add(hn::Add(b[0], b[1]), b[2]));
+    for (V& bk : b) bk = hn::Mul(bk, inv_sum);
+    if constexpr (kClipped) {
+      const ClipBary& m = *run.bary;
+      const V c0 = Blend3(b[0], b[1], b[2], m[0].x, m[1].x, m[2].x);
+      const V c1 = Blend3(b[0], b[1], b[2], m[0].y, m[1].y, m[2].y);
+      const V c2 = Blend3(b[0], b[1], b[2], m[0].z, m[1].z, m[2].z);
+      b[0] = c0, b[1] = c1, b[2] = c2;
+    }
+    hn::StoreU(Blend3(b[0], b[1], b[2], p[0].x, p[1].x, p[2].x), d, px + j);
+    hn::StoreU(Blend3(b[0], b[1], b[2], p[0].y, p[1].y, p[2].y), d, py + j);
+    hn::StoreU(Blend3(b[0], b[1], b[2], p[0].z, p[1].z, p[2].z), d, pz + j);
+    // glm::normalize: n * (1 / sqrt((x x + y y) + z z)).
+    const V x = Blend3(b[0], b[1], b[2], n[0].x, n[1].x, n[2].x);
+    const V y = Blend3(b[0], b[1], b[2], n[0].y, n[1].y, n[2].y);
+    const V z = Blend3(b[0], b[1], b[2], n[0].z, n[1].z, n[2].z);
+    const V inv_length = hn::Div(one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z))));
+    hn::StoreU(hn::Mul(x, inv_length), d, nx + j);
+    hn::StoreU(hn::Mul(y, inv_length), d, ny + j);
+    hn::StoreU(hn::Mul(z, inv_length), d, nz + j);
+  }
+}
+
+}  // namespace valgus::raster::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+namespace valgus::raster {
+
+void VALGUS_PHONG_RUN_ENTRY(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
+  if (run.bary)
+    HWY_NAMESPACE::InterpolateRun<true>(run, px, py, pz, nx, ny, nz);
+  else
+    HWY_NAMESPACE::InterpolateRun<false>(run, px, py, pz, nx, ny, nz);
+}
+
+}  // namespace valgus::raster

@@ -1,0 +1,70 @@
+// The Phong run kernel (raster/phong_run.h) gives, bit for bit, what one
+// barycentrics(), interpolate() and glm::normalize() per pixel give (those
+// are checked against a ray cast in interpolation_test.cpp): random planes,
+// clipped and unclipped entries, back faces, runs of 1 to 40 pixels and
+// ones that start anywhere in the tile row. The other instruction-set
+// copies draw the same pictures (AppSimdLevels).
+#include "raster/phong_run.h"
+#include "raster/tile_interpolate.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <random>
+#include <vector>
+
+namespace valgus::raster {
+namespace {
+
+TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(-1, 1), positive(0.1f, 1);
+  std::vector<glm::vec3> positions, normals;
+  for (int i = 0; i < 30; ++i) {
+    positions.emplace_back(3 * u(rng), 3 * u(rng), 3 * u(rng));
+    normals.emplace_back(u(rng), u(rng), 1 + u(rng));  // not unit: the kernel normalises
+  }
+  int checked = 0, clipped = 0, back = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    TileEntry e{};
+    e.shading = ShadingMode::phong;
+    e.back_face = trial % 3 == 0;
+    for (std::uint32_t& v : e.vertex) v = rng() % positions.size();
+    // Planes positive over the run (inside the triangle): c > 0, small steps.
+    for (int k = 0; k < 3; ++k) {
+      e.planes.c[k] = positive(rng);
+      e.planes.gx[k] = 0.004f * u(rng);
+      e.planes.gy[k] = 0.004f * u(rng);
+    }
+    ClipBary bary{};
+    if (trial % 4 == 1) {
+      for (glm::vec3& row : bary) row = glm::vec3(positive(rng), positive(rng), positive(rng)) / 3.0f;
+      e.bary = &bary;
+    }
+    const int dx = int(rng() % kTileSize), dy = int(rng() % kTileSize);
+    const int count = 1 + int(rng() % std::min(40, kTileSize - dx));
+    const PhongRun run{&e.planes, e.bary, positions.data(), normals.data(), e.vertex, e.back_face, dx, dy, count};
+    const std::size_t cap = shading::round_up_to_batch(count);
+    std::vector<float> px(cap), py(cap), pz(cap), nx(cap), ny(cap), nz(cap);
+    interpolate_phong_run(run, px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data());
+    for (int j = 0; j < count; ++j) {
+      const glm::vec3 b = barycentrics(e, dx + j, dy);
+      const glm::vec3 p = interpolate(positions, e.vertex, b);
+      const glm::vec3 n = interpolate(normals, e.vertex, b), want_n = glm::normalize(e.back_face ? -n : n);
+      const float got[6] = {px[j], py[j], pz[j], nx[j], ny[j], nz[j]};
+      const float want[6] = {p.x, p.y, p.z, want_n.x, want_n.y, want_n.z};
+      for (int c = 0; c < 6; ++c)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(got[c]), std::bit_cast<std::uint32_t>(want[c]))
+            << "trial " << trial << " pixel " << j << " component " << c << ": " << got[c] << " vs " << want[c];
+      ++checked;
+    }
+    clipped += e.bary != nullptr;
+    back += e.back_face;
+  }
+  EXPECT_GT(checked, 4000);
+  EXPECT_GT(clipped, 50);
+  EXPECT_GT(back, 50);
+}
+
+}  // namespace
+}  // namespace valgus::raster
