@@ -50,16 +50,17 @@ Format unorm8_format(const Texture& t) {
   throw Error(t.source + ": texture with " + std::to_string(t.channels) + " channels");
 }
 
-// A level's float texels as 8-bit codes: sRGB colour encoded exactly
-// (srgb_encode_8bit), alpha and data as round(255 v).
-std::vector<std::uint8_t> unorm8_codes(const Texture& t, const TextureLevel& level) {
+// A level's float texels (level_texels) as 8-bit codes: sRGB colour encoded
+// exactly (srgb_encode_8bit), alpha and data as round(255 v); valgus's own
+// 8-bit levels (rgba8) come back as the codes they hold.
+std::vector<std::uint8_t> unorm8_codes(const Texture& t, const TextureLevel& level, const std::vector<float>& values) {
   const int in = t.channels, out = unorm8_channels(t);
   const bool srgb = t.encoding == TextureEncoding::srgb, has_alpha = in == 2 || in == 4;
   auto linear_code = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
   const std::size_t texels = std::size_t(level.width) * level.height;
   std::vector<std::uint8_t> codes(texels * out);
   for (std::size_t i = 0; i < texels; ++i) {
-    const float* src = &level.texels[i * in];
+    const float* src = &values[i * in];
     std::uint8_t* dst = &codes[i * out];
     const int colour = has_alpha ? in - 1 : in;
     for (int c = 0; c < out - (has_alpha ? 1 : 0); ++c) {
@@ -89,11 +90,12 @@ GlTextures::GlTextures(const Scene& scene, TexelFormat format) {
     for (std::size_t k = 0; k < texture.levels.size(); ++k) {
       const TextureLevel& level = texture.levels[k];
       const auto lod = static_cast<GLint>(k);
+      const std::vector<float> texels = level_texels(texture, static_cast<int>(k));
       if (half) {
         glTexImage2D(GL_TEXTURE_2D, lod, f.internal, level.width, level.height, 0, f.external, GL_FLOAT,
-                     level.texels.data());
+                     texels.data());
       } else {
-        const std::vector<std::uint8_t> codes = unorm8_codes(texture, level);
+        const std::vector<std::uint8_t> codes = unorm8_codes(texture, level, texels);
         glTexImage2D(GL_TEXTURE_2D, lod, f.internal, level.width, level.height, 0, f.external, GL_UNSIGNED_BYTE,
                      codes.data());
       }

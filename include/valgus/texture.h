@@ -1,7 +1,10 @@
 #pragma once
 // Decoded textures, samplers and material texture references (docs/design.md,
-// "Textures"). A texture is decoded once, at load, into float texels in linear
-// light with its whole mip chain, so that sampling never converts or allocates.
+// "Textures" and "Texel formats"). A texture is decoded once, at load, with
+// its whole mip chain, so that sampling never allocates: 8-bit images keep
+// 8-bit codes (RGBA in 4 bytes a texel, decoded by table as they are read,
+// as GL reads SRGB8_ALPHA8 and RGBA8), everything else float texels in
+// linear light.
 #include <glm/glm.hpp>
 
 #include <array>
@@ -53,13 +56,27 @@ struct Sampler {
   MinFilter min = MinFilter::linear_mipmap_linear;
 };
 
-// One level of the mip chain: width * height texels of `channels` floats,
-// row-major, row 0 is the image's first (top) row, texel (i, j) has its centre
-// at uv = ((i + 1/2) / width, (j + 1/2) / height).
+// How a texture's levels hold their texels (docs/design.md, "Texel formats").
+enum class TexelStorage {
+  // `texels`: `channels` floats a texel, already decoded (linear light for
+  // sRGB colour). 16-bit images, and textures built by hand.
+  float32,
+  // `rgba8`: one 32-bit word a texel, bytes R, G, B, A from the lowest
+  // (grey spread over R, G, B; A = 255 where the image has no alpha), the
+  // image's own 8-bit codes at level 0: sRGB-encoded R, G, B for sRGB
+  // textures, linear A always.
+  rgba8,
+};
+
+// One level of the mip chain: width * height texels, row-major, row 0 is the
+// image's first (top) row, texel (i, j) has its centre at
+// uv = ((i + 1/2) / width, (j + 1/2) / height). Only the vector of the
+// texture's storage is filled.
 struct TextureLevel {
   int width = 0;
   int height = 0;
   std::vector<float> texels;
+  std::vector<std::uint32_t> rgba8;
 };
 
 struct Texture {
@@ -67,12 +84,15 @@ struct Texture {
   int width = 0;       // of level 0
   int height = 0;
   int channels = 0;    // 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
-  // What the file's codes meant. The texels below are already decoded: linear
-  // light for sRGB colour, code / max code for linear data.
+  // What the file's codes meant. float32 texels are already decoded: linear
+  // light for sRGB colour, code / max code for linear data; rgba8 codes are
+  // decoded so when they are read.
   TextureEncoding encoding = TextureEncoding::linear;
+  TexelStorage storage = TexelStorage::float32;
   // Level 0 is the image; each next level halves both sizes (rounding down,
   // never below 1) down to 1 x 1, built in linear light with a box filter
-  // over each texel's footprint (make_texture). Only level 0 when the
+  // over each texel's footprint (make_texture; rgba8 levels are the float
+  // level re-encoded, rounded to the nearest code). Only level 0 when the
   // sampler's minification filter uses no mipmaps.
   std::vector<TextureLevel> levels;
   Sampler sampler;
@@ -168,6 +188,16 @@ TextureLevel next_mip_level(const TextureLevel& level, int channels);
 
 // ---- Sampling -----------------------------------------------------------------
 
+// Texel (i, j) of a level (indices inside it) as linear RGBA: grey spread
+// over RGB, alpha 1 where there is none, 8-bit codes decoded (sRGB by the
+// exact formula, linear and alpha as code / 255).
+glm::vec4 texel(const Texture& texture, int level, int i, int j);
+
+// A whole level as float32 texels would hold it (`channels` floats a texel,
+// decoded as texel() decodes): for readers that need floats of any storage
+// (the GL reference uploads valgus's own levels).
+std::vector<float> level_texels(const Texture& texture, int level);
+
 // The texel index along one axis for an integer coordinate i (which may lie
 // outside [0, size)), as OpenGL 4.6 section 8.14.2 (table 8.20) defines it:
 // repeat: i mod size; clamp_to_edge: clamp(i, 0, size - 1); mirrored_repeat:
@@ -188,6 +218,27 @@ float texture_lod(const Texture& texture, glm::vec2 duv_dx, glm::vec2 duv_dy);
 // nearest_mipmap_* minification filter, else 0). Returns linear RGBA: grey
 // is spread over RGB, missing alpha is 1. Non-finite uv sample texel 0.
 glm::vec4 sample_texture(const Texture& texture, glm::vec2 uv, float lambda);
+
+// What sample_texture reads, apart from the texels: the levels, the texel
+// indices (wrapped) and the weights. It depends only on the sizes, the level
+// count and the sampler, so maps that agree on those (glTF models' maps
+// usually do) and are read at the same uv and lambda share one footprint:
+// sample_texture(t, uv, lambda) == sample_footprint(t, texel_footprint(u, uv, lambda))
+// for every t with shares_footprint(t, u).
+struct TexelFootprint {
+  struct Taps {
+    int i0 = 0, i1 = 0, j0 = 0, j1 = 0;  // columns and rows (nearest: i1 = i0, j1 = j0)
+    float alpha = 0, beta = 0;           // weights of i1 and of j1
+  };
+  int level[2] = {0, 0};
+  float level_weight = 0;  // of level[1]; 0 reads level[0] alone
+  int levels = 1;          // 1 or 2
+  bool bilinear = false;
+  Taps taps[2];
+};
+TexelFootprint texel_footprint(const Texture& texture, glm::vec2 uv, float lambda);
+glm::vec4 sample_footprint(const Texture& texture, const TexelFootprint& footprint);
+bool shares_footprint(const Texture& a, const Texture& b);
 
 // KHR_texture_transform: uv' = offset + R * (scale * uv) with
 // R = [[cos r, sin r], [-sin r, cos r]] (rows), the extension's

@@ -49,9 +49,10 @@ struct TexturedPoint {
   float alpha;
 };
 
-// The texture of `ref` sampled at the point: its UV set, transform, and the
-// level of detail of the transformed derivatives (OpenGL 4.6 section 8.14.1).
-glm::vec4 sample_map(const std::vector<Texture>& textures, const TextureRef& ref, const TextureInputs& in);
+// Each map is read at its UV set, through its transform, at the level of
+// detail of the transformed derivatives (OpenGL 4.6 section 8.14.1); maps
+// that share UV set, transform, sizes and sampler share one footprint
+// (texel_footprint), computed once per point.
 
 // The base colour: COLOR_0 x the baseColor texture (RGB, which the
 // material's constants multiply), and its alpha, baseColorFactor.a x COLOR_0

@@ -1,6 +1,9 @@
-// make_texture: codes to linear floats once, at load, so that filtering (the
-// mipmaps, bilinear and trilinear sampling) averages light, not codes.
+// make_texture: 8-bit images keep their codes (rgba8, decoded by table when
+// sampled), others become linear floats once, at load. Either way filtering
+// (the mipmaps, bilinear and trilinear sampling) averages light, not codes:
+// the mip chain is built from linear floats and, for rgba8, re-encoded.
 #include "texture/image_header.h"
+#include "texture/texel_codes.h"
 
 #include <valgus/texture.h>
 
@@ -35,6 +38,8 @@ std::uint64_t texture_bytes(const ImageHeader& header, const Sampler& sampler) {
     h = std::max<std::uint64_t>(1, h / 2);
     texels += w * h;
   }
+  // rgba8 for 8-bit images: one 4-byte word a texel whatever the channels.
+  if (header.bit_depth == 8) return texels * sizeof(std::uint32_t);
   return texels * std::uint64_t(header.channels) * sizeof(float);
 }
 
@@ -68,10 +73,34 @@ Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const 
     const bool alpha = has_alpha && (i % image.channels) == std::size_t(image.channels - 1);
     level.texels[i] = alpha ? linear[code] : colour[code];
   }
-  texture.levels.push_back(std::move(level));
+  if (image.bit_depth == 16) {
+    texture.levels.push_back(std::move(level));
+    if (uses_mipmaps(sampler.min)) {
+      while (texture.levels.back().width > 1 || texture.levels.back().height > 1) {
+        texture.levels.push_back(next_mip_level(texture.levels.back(), texture.channels));
+      }
+    }
+    return texture;
+  }
+  // 8-bit: level 0 holds the file's codes; each further level is the float
+  // box filter of the float level above (never of re-encoded codes, so that
+  // rounding does not accumulate down the chain), rounded to codes.
+  texture.storage = TexelStorage::rgba8;
+  TextureLevel codes{level.width, level.height, {}, {}};
+  codes.rgba8.resize(std::size_t(image.width) * image.height);
+  const int n = image.channels;
+  const std::uint8_t* c = image.samples.data();
+  for (std::size_t i = 0; i < codes.rgba8.size(); ++i, c += n) {
+    if (n == 1) codes.rgba8[i] = pack_rgba8(c[0], c[0], c[0], 255);
+    else if (n == 2) codes.rgba8[i] = pack_rgba8(c[0], c[0], c[0], c[1]);
+    else if (n == 3) codes.rgba8[i] = pack_rgba8(c[0], c[1], c[2], 255);
+    else codes.rgba8[i] = pack_rgba8(c[0], c[1], c[2], c[3]);
+  }
+  texture.levels.push_back(std::move(codes));
   if (uses_mipmaps(sampler.min)) {
-    while (texture.levels.back().width > 1 || texture.levels.back().height > 1) {
-      texture.levels.push_back(next_mip_level(texture.levels.back(), texture.channels));
+    while (level.width > 1 || level.height > 1) {
+      level = next_mip_level(level, n);
+      texture.levels.push_back({level.width, level.height, {}, encode_rgba8(level.texels, n, encoding)});
     }
   }
   return texture;

@@ -10,6 +10,9 @@ namespace valgus {
 
 glm::vec2 transform_texture_derivative(const TextureTransform& transform, glm::vec2 duv) {
   const glm::vec2 s = transform.scale * duv;
+  // No rotation (most maps): cos 0 = 1 and sin 0 = 0 exactly, so the matrix
+  // is the identity and the sincos of every sample is skipped.
+  if (transform.rotation == 0) return s;
   const float c = std::cos(transform.rotation), r = std::sin(transform.rotation);
   return {c * s.x + r * s.y, -r * s.x + c * s.y};
 }

@@ -159,8 +159,9 @@ TEST(SceneTextures, GltfMaterialTexturesAndSamplers) {
   EXPECT_EQ(colour.sampler.wrap_s, TextureWrap::clamp_to_edge);
   EXPECT_EQ(colour.sampler.wrap_t, TextureWrap::mirrored_repeat);
   EXPECT_EQ(colour.levels.size(), 2u);  // 2x1, 1x1
-  EXPECT_EQ(colour.levels[0].texels[1], srgb_code_to_linear(128, 255));
-  EXPECT_EQ(colour.levels[0].texels[7], 128 / 255.0f);  // alpha, linear
+  EXPECT_EQ(colour.storage, TexelStorage::rgba8);  // an 8-bit PNG
+  EXPECT_EQ(texel(colour, 0, 0, 0).y, srgb_code_to_linear(128, 255));
+  EXPECT_EQ(texel(colour, 0, 1, 0).w, 128 / 255.0f);  // alpha, linear
   const TextureRef& normal = t[TextureSlot::normal];
   EXPECT_EQ(normal.texcoord, 1u);
   EXPECT_FLOAT_EQ(normal.scale, 0.7f);
@@ -169,7 +170,7 @@ TEST(SceneTextures, GltfMaterialTexturesAndSamplers) {
   EXPECT_EQ(t[TextureSlot::metallic_roughness].index, normal.index);
   const Texture& grey = f.textures[normal.index];
   EXPECT_EQ(grey.encoding, TextureEncoding::linear);
-  EXPECT_EQ(grey.levels[0].texels[0], 200 / 255.0f);
+  EXPECT_EQ(texel(grey, 0, 0, 0).x, 200 / 255.0f);
   // No sampler: repeat and the Sample Viewer's auto filtering.
   EXPECT_EQ(grey.sampler.wrap_s, TextureWrap::repeat);
   EXPECT_EQ(grey.sampler.min, MinFilter::linear_mipmap_linear);

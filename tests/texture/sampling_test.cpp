@@ -180,3 +180,70 @@ TEST(TextureSampling, KhrTextureTransformMatrix) {
 
 }  // namespace
 }  // namespace valgus
+
+namespace valgus {
+namespace {
+
+// A 16 x 8 RGBA texture of 8-bit codes (rgba8) whose texels vary in every
+// channel, with the given sampler and encoding.
+Texture code_texture(const Sampler& sampler, TextureEncoding encoding, int seed) {
+  DecodedImage image;
+  image.width = 16;
+  image.height = 8;
+  image.channels = 4;
+  for (int k = 0; k < 16 * 8 * 4; ++k) image.samples.push_back(static_cast<std::uint8_t>((k * 37 + seed * 101) % 256));
+  return make_texture(image, encoding, sampler, "codes");
+}
+
+// The footprint of one texture read through another of the same sizes and
+// sampler gives exactly that texture's own sample_texture, for every
+// filter, wrap mode, level of detail and storage; and a footprint is not
+// shared across sizes or samplers.
+TEST(TextureSampling, SharedFootprintEqualsSeparateSampling) {
+  const MinFilter mins[] = {MinFilter::nearest, MinFilter::linear, MinFilter::nearest_mipmap_nearest,
+                            MinFilter::linear_mipmap_nearest, MinFilter::nearest_mipmap_linear,
+                            MinFilter::linear_mipmap_linear};
+  for (const MinFilter min : mins) {
+    for (const MagFilter mag : {MagFilter::nearest, MagFilter::linear}) {
+      for (const TextureWrap wrap : {TextureWrap::repeat, TextureWrap::clamp_to_edge, TextureWrap::mirrored_repeat}) {
+        const Sampler s = sampler_of(mag, min, wrap);
+        const Texture a = code_texture(s, TextureEncoding::srgb, 1);
+        const Texture b = code_texture(s, TextureEncoding::linear, 2);
+        ASSERT_TRUE(shares_footprint(a, b));
+        for (int k = 0; k < 200; ++k) {
+          const glm::vec2 uv(-1.3f + 0.0371f * k, 2.1f - 0.0213f * k);
+          const float lambda = -1.0f + 0.031f * k;
+          const TexelFootprint f = texel_footprint(a, uv, lambda);
+          EXPECT_EQ(sample_footprint(b, f), sample_texture(b, uv, lambda)) << k;
+          EXPECT_EQ(sample_footprint(a, f), sample_texture(a, uv, lambda)) << k;
+        }
+      }
+    }
+  }
+  const Sampler trilinear = sampler_of(MagFilter::linear, MinFilter::linear_mipmap_linear);
+  const Texture a = code_texture(trilinear, TextureEncoding::srgb, 1);
+  EXPECT_FALSE(shares_footprint(a, code_texture(sampler_of(MagFilter::linear, MinFilter::linear), TextureEncoding::srgb, 1)));
+  EXPECT_FALSE(shares_footprint(a, code_texture(sampler_of(MagFilter::nearest, MinFilter::linear_mipmap_linear), TextureEncoding::srgb, 1)));
+  EXPECT_FALSE(shares_footprint(a, checkerboard(trilinear)));  // 8 x 4
+}
+
+// Bilinear between four rgba8 texels worked by hand: sRGB codes are decoded
+// first (GL filters SRGB8_ALPHA8 after decoding), so the midpoint of codes
+// 0 and 255 is linear 0.5, not the code 127.5.
+TEST(TextureSampling, EightBitCodesAreFilteredAfterDecoding) {
+  DecodedImage image;
+  image.width = 2;
+  image.height = 1;
+  image.channels = 4;
+  image.samples = {0, 0, 0, 0, 255, 255, 255, 255};
+  const Sampler s = sampler_of(MagFilter::linear, MinFilter::linear, TextureWrap::clamp_to_edge);
+  const Texture t = make_texture(image, TextureEncoding::srgb, s, "x");
+  ASSERT_EQ(t.storage, TexelStorage::rgba8);
+  const glm::vec4 mid = sample_texture(t, {0.5f, 0.5f}, -INFINITY);
+  EXPECT_EQ(mid, glm::vec4(0.5f));
+  // A quarter of the way from texel 0's centre (u = 0.25) to texel 1's (0.75).
+  EXPECT_FLOAT_EQ(sample_texture(t, {0.375f, 0.5f}, -INFINITY).x, 0.25f);
+}
+
+}  // namespace
+}  // namespace valgus

@@ -1,0 +1,32 @@
+#pragma once
+// 8-bit texel codes (TexelStorage::rgba8, docs/design.md "Texel formats"):
+// the tables that decode them as they are sampled, and the packing of a
+// float level back into codes for the mip chain.
+#include <valgus/texture.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace valgus {
+
+// Every 8-bit code's value: srgb[c] = srgb_code_to_linear(c, 255) (the exact
+// IEC 61966-2-1 curve, rounded once to float), linear[c] = float(c / 255).
+// What GL's SRGB8_ALPHA8 and RGBA8 formats return for each code.
+struct TexelCodeTables {
+  float srgb[256];
+  float linear[256];
+};
+const TexelCodeTables& texel_code_tables();
+
+// One texel's four codes in a word, R in the lowest byte.
+inline std::uint32_t pack_rgba8(unsigned r, unsigned g, unsigned b, unsigned a) {
+  return r | g << 8 | b << 16 | a << 24;
+}
+
+// A float level (`channels` floats a texel, linear light) as rgba8 codes:
+// RGB of sRGB textures encoded exactly (srgb_encode_8bit: the nearest code
+// of the curve), linear RGB and alpha as round(255 clamp(v, 0, 1)); grey
+// spread over RGB, alpha 255 where there is none.
+std::vector<std::uint32_t> encode_rgba8(const std::vector<float>& texels, int channels, TextureEncoding encoding);
+
+}  // namespace valgus
