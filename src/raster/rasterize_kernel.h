@@ -317,14 +317,18 @@ bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect,
 // stay per triangle. Other entries (clipped, larger, not opaque) take the
 // scalar path in their place in the sequence.
 constexpr int kBatch = 16;
+constexpr int kBatchBox = 8;      // boxes up to 8 x 8 pixels within the tile
+constexpr int kBatchSamples = 4;  // multisampling up to 4x
 
 struct SmallBatch {
   int count;
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
-  alignas(64) std::int32_t x0[kBatch], y0[kBatch];
-  alignas(64) float z[64][kBatch];  // at the centres (x0 + (q & 7), y0 + (q >> 3))
-  alignas(64) std::uint32_t covered[2][kBatch];  // bit q of the pair: centre q is inside
+  // Per sample: the box's first pixel, the depths at the sample of pixel
+  // (x0 + (q & 7), y0 + (q >> 3)) and whether it is inside (bit q of the pair).
+  alignas(64) std::int32_t x0[kBatchSamples][kBatch], y0[kBatchSamples][kBatch];
+  alignas(64) float z[kBatchSamples][kBatchBox * kBatchBox][kBatch];
+  alignas(64) std::uint32_t covered[kBatchSamples][2][kBatch];
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
   std::uint64_t candidate = 0, fast = 0, back = 0;
 };
@@ -338,8 +342,11 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 }
 
 // Lanes [0, b.count) with their vertex indices set and b.candidate marking
-// the unclipped ones.
-void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
+// the unclipped ones. Multisampled (pattern not null, at most
+// kBatchSamples samples), sample s of a pixel is its centre in the triangle
+// moved by minus the sample's offset, as rasterize_samples() does: the
+// original edge functions at the centre plus the offset.
+void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* pattern, SmallBatch& b) {
   const DI di;
   const DU du;
   const hn::RebindToFloat<DI> df;
@@ -365,34 +372,33 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
   const VI ri1 = hn::IfThenElse(back, i2, i1), ri2 = hn::IfThenElse(back, i1, i2);
   const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
   const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
-  const VI near_limit = hn::Set(di, 64 * kSubpixel);
-  // pixel_box(), then clipped to the tile (end exclusive).
-  const VI bx0 = hn::Max(hn::Set(di, rect.x0),
-                         hn::ShiftRight<kSubpixelBits>(hn::Add(lo_x, hn::Set(di, kSubpixel - 1 - kSubpixel / 2))));
-  const VI by0 = hn::Max(hn::Set(di, rect.y0),
-                         hn::ShiftRight<kSubpixelBits>(hn::Add(lo_y, hn::Set(di, kSubpixel - 1 - kSubpixel / 2))));
-  const VI bx1 = hn::Min(hn::Min(hn::Set(di, f.width - 1), hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_x, half))),
-                         hn::Set(di, rect.x1 - 1));
-  const VI by1 = hn::Min(hn::Min(hn::Set(di, f.height - 1), hn::ShiftRight<kSubpixelBits>(hn::Sub(hi_y, half))),
-                         hn::Set(di, rect.y1 - 1));
-  const VI w = hn::Sub(bx1, bx0), h = hn::Sub(by1, by0);  // one less than the width and height
-  MI fast = hn::And(hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)),
-                    hn::And(hn::Lt(w, hn::Set(di, 8)), hn::Lt(h, hn::Set(di, 8))));
-  std::uint64_t candidate = b.candidate;
-  fast = hn::And(fast, lanes);
-  b.fast = Bits(di, fast) & candidate;
+  const VI near_limit = hn::Set(di, 64 * kSubpixel), box_limit = hn::Set(di, kBatchBox);
+  MI fast = hn::And(lanes, hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)));
+  // Each sample's pixel box (pixel_box() of the moved corners), clipped to
+  // the tile (end exclusive): the first and one less than the count.
+  const int samples = pattern ? pattern->count : 1;
+  VI bx0[kBatchSamples], by0[kBatchSamples], w[kBatchSamples], h[kBatchSamples];
+  std::int32_t sx[kBatchSamples], sy[kBatchSamples];  // the sample's offset, 1/256 pixel
+  for (int s = 0; s < samples; ++s) {
+    const WindowOffset o = pattern ? window_offset(*pattern, s) : WindowOffset{0, 0};
+    sx[s] = subpixel_offset(o.x), sy[s] = subpixel_offset(o.y);
+    const VI mlo_x = hn::Sub(lo_x, hn::Set(di, sx[s])), mhi_x = hn::Sub(hi_x, hn::Set(di, sx[s]));
+    const VI mlo_y = hn::Sub(lo_y, hn::Set(di, sy[s])), mhi_y = hn::Sub(hi_y, hn::Set(di, sy[s]));
+    bx0[s] = hn::Max(hn::Set(di, rect.x0),
+                     hn::ShiftRight<kSubpixelBits>(hn::Add(mlo_x, hn::Set(di, kSubpixel - 1 - kSubpixel / 2))));
+    by0[s] = hn::Max(hn::Set(di, rect.y0),
+                     hn::ShiftRight<kSubpixelBits>(hn::Add(mlo_y, hn::Set(di, kSubpixel - 1 - kSubpixel / 2))));
+    const VI bx1 = hn::Min(hn::Min(hn::Set(di, f.width - 1), hn::ShiftRight<kSubpixelBits>(hn::Sub(mhi_x, half))),
+                           hn::Set(di, rect.x1 - 1));
+    const VI by1 = hn::Min(hn::Min(hn::Set(di, f.height - 1), hn::ShiftRight<kSubpixelBits>(hn::Sub(mhi_y, half))),
+                           hn::Set(di, rect.y1 - 1));
+    w[s] = hn::Sub(bx1, bx0[s]), h[s] = hn::Sub(by1, by0[s]);
+    fast = hn::And(fast, hn::And(hn::Lt(w[s], box_limit), hn::Lt(h[s], box_limit)));
+  }
+  b.fast = Bits(di, fast) & b.candidate;
   if (!b.fast) return;
   b.back = Bits(di, back);
-  hn::Store(bx0, di, b.x0);
-  hn::Store(by0, di, b.y0);
-  const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0), half), oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0), half);
-  const EdgeSteps e[3] = {Steps(di, rx1, ry1, rx2, ry2, ox, oy), Steps(di, rx2, ry2, x0, y0, ox, oy),
-                          Steps(di, x0, y0, rx1, ry1, ox, oy)};
-  // Unbiased edge values at the first centre: the biased ones minus the
-  // bias, which is 0 or -1.
-  VI u[3];
   const VI vx[3] = {x0, rx1, rx2}, vy[3] = {y0, ry1, ry2};
-  for (int k = 0; k < 3; ++k) u[k] = EdgeFunction(vx[(k + 1) % 3], vy[(k + 1) % 3], vx[(k + 2) % 3], vy[(k + 2) % 3], ox, oy);
   // Depth: z0 + float(E1) dz1 + float(E2) dz2, with dz_k = float((z_k - z0) / 2A)
   // as in rasterize(); 1 / 2A, dz and the planes in double as there.
   const auto z0 = hn::GatherIndex(df, floats + 2, i0);
@@ -401,7 +407,16 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
                                  hn::GatherIndex(df, floats + 3, ri2)};
   const VI rarea = hn::IfThenElse(back, hn::Neg(area), area);
   const auto dzr1 = hn::Sub(z1, z0), dzr2 = hn::Sub(z2, z0);
-  const VI tx = hn::Sub(bx0, hn::Set(di, rect.x0)), ty = hn::Sub(by0, hn::Set(di, rect.y0));
+  // The planes' origin: the box's first centre (bary_planes() in
+  // rasterize()), multisampled the tile's first centre (rasterize_samples()).
+  const VI px = pattern ? hn::Set(di, rect.x0) : bx0[0], py = pattern ? hn::Set(di, rect.y0) : by0[0];
+  const VI pcx = hn::Add(hn::ShiftLeft<kSubpixelBits>(px), half), pcy = hn::Add(hn::ShiftLeft<kSubpixelBits>(py), half);
+  const VI tx = hn::Sub(px, hn::Set(di, rect.x0)), ty = hn::Sub(py, hn::Set(di, rect.y0));
+  VI u[3];  // unbiased edge values at the planes' origin
+  for (int k = 0; k < 3; ++k)
+    u[k] = EdgeFunction(vx[(k + 1) % 3], vy[(k + 1) % 3], vx[(k + 2) % 3], vy[(k + 2) % 3], pcx, pcy);
+  const EdgeSteps steps[3] = {Steps(di, rx1, ry1, rx2, ry2, pcx, pcy), Steps(di, rx2, ry2, x0, y0, pcx, pcy),
+                              Steps(di, x0, y0, rx1, ry1, pcx, pcy)};
   hn::Vec<decltype(dhf)> dz1h[2], dz2h[2], ch[3][2], gxh[3][2], gyh[3][2];
   for (int part = 0; part < 2; ++part) {
     const auto lo_f = [&](auto v) { return part ? hn::UpperHalf(dhf, v) : hn::LowerHalf(dhf, v); };
@@ -412,8 +427,8 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
     const auto dox = hn::PromoteTo(dd, lo_i(tx)), doy = hn::PromoteTo(dd, lo_i(ty));
     for (int k = 0; k < 3; ++k) {
       const auto scale = hn::Mul(inv_area2, hn::PromoteTo(dd, lo_f(inv_w[k])));
-      const auto gx = hn::Mul(hn::PromoteTo(dd, lo_i(e[k].sx)), scale);
-      const auto gy = hn::Mul(hn::PromoteTo(dd, lo_i(e[k].sy)), scale);
+      const auto gx = hn::Mul(hn::PromoteTo(dd, lo_i(steps[k].sx)), scale);
+      const auto gy = hn::Mul(hn::PromoteTo(dd, lo_i(steps[k].sy)), scale);
       const auto c = hn::Sub(hn::Sub(hn::Mul(hn::PromoteTo(dd, lo_i(u[k])), scale), hn::Mul(gx, dox)), hn::Mul(gy, doy));
       ch[k][part] = hn::DemoteTo(dhf, c);
       gxh[k][part] = hn::DemoteTo(dhf, gx);
@@ -426,29 +441,41 @@ void SmallTriangles(const Frame& f, const TileRect& rect, SmallBatch& b) {
     hn::Store(hn::Combine(df, gxh[k][1], gxh[k][0]), df, b.gx[k]);
     hn::Store(hn::Combine(df, gyh[k][1], gyh[k][0]), df, b.gy[k]);
   }
-  // Centres row by row up to the largest box of the batch's lanes.
-  const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w)));
-  const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h)));
-  VI covered[2] = {zero, zero};
-  VI row[3] = {e[0].e, e[1].e, e[2].e}, row1 = u[1], row2 = u[2];
-  for (int j = 0; j <= last_j; ++j) {
-    const MI row_in = hn::Gt(h, hn::Set(di, j - 1));
-    VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
-    for (int i = 0; i <= last_i; ++i) {
-      const int q = 8 * j + i;
-      const MI in_box = hn::And(row_in, hn::Gt(w, hn::Set(di, i - 1)));
-      const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
-      covered[q >> 5] = hn::Or(covered[q >> 5], hn::IfThenElseZero(inside, hn::Set(di, std::int32_t(1u << (q & 31)))));
-      hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)), df,
-                b.z[q]);
-      for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
-      at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
+  for (int s = 0; s < samples; ++s) {
+    hn::Store(bx0[s], di, b.x0[s]);
+    hn::Store(by0[s], di, b.y0[s]);
+    // Edge values at the sample of the box's first pixel (the moved
+    // triangle's at its centre; the fill rule's bias is the same).
+    const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0[s]), hn::Set(di, kSubpixel / 2 + sx[s]));
+    const VI oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0[s]), hn::Set(di, kSubpixel / 2 + sy[s]));
+    const EdgeSteps e[3] = {Steps(di, rx1, ry1, rx2, ry2, ox, oy), Steps(di, rx2, ry2, x0, y0, ox, oy),
+                            Steps(di, x0, y0, rx1, ry1, ox, oy)};
+    // Centres row by row up to the largest box of the batch's lanes.
+    const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w[s])));
+    const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h[s])));
+    VI covered[2] = {zero, zero};
+    VI row[3] = {e[0].e, e[1].e, e[2].e};
+    VI row1 = EdgeFunction(rx2, ry2, x0, y0, ox, oy), row2 = EdgeFunction(x0, y0, rx1, ry1, ox, oy);  // unbiased
+    for (int j = 0; j <= last_j; ++j) {
+      const MI row_in = hn::Gt(h[s], hn::Set(di, j - 1));
+      VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
+      for (int i = 0; i <= last_i; ++i) {
+        const int q = kBatchBox * j + i;
+        const MI in_box = hn::And(row_in, hn::Gt(w[s], hn::Set(di, i - 1)));
+        const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
+        covered[q >> 5] =
+            hn::Or(covered[q >> 5], hn::IfThenElseZero(inside, hn::Set(di, std::int32_t(1u << (q & 31)))));
+        hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)),
+                  df, b.z[s][q]);
+        for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
+        at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
+      }
+      for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
+      row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
     }
-    for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
-    row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
+    hn::Store(hn::BitCast(du, covered[0]), du, b.covered[s][0]);
+    hn::Store(hn::BitCast(du, covered[1]), du, b.covered[s][1]);
   }
-  hn::Store(hn::BitCast(du, covered[0]), du, b.covered[0]);
-  hn::Store(hn::BitCast(du, covered[1]), du, b.covered[1]);
 }
 #endif
 
@@ -491,7 +518,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     if (bin.empty()) continue;
     BinReader reader(frame, chunk);
 #if HWY_TARGET != HWY_SCALAR
-    if (!pattern && hn::Lanes(DI()) <= kBatch) {
+    if ((!pattern || pattern->count <= kBatchSamples) && hn::Lanes(DI()) <= kBatch) {
       const int lanes = static_cast<int>(hn::Lanes(DI()));
       SmallBatch b;
       for (std::size_t next = 0; next < bin.size();) {
@@ -512,7 +539,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
         for (int l = b.count; l < lanes; ++l)
           for (int k = 0; k < 3; ++k) b.vertex[k][l] = 0;
         b.fast = 0;
-        if (b.candidate) SmallTriangles(frame, rect, b);
+        if (b.candidate) SmallTriangles(frame, rect, pattern, b);
         for (int l = 0; l < b.count; ++l) {
           const std::uint64_t bit = std::uint64_t(1) << l;
           if (!(b.fast & bit)) {
@@ -528,13 +555,18 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           }
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (std::uint64_t bits = b.covered[0][l] | std::uint64_t(b.covered[1][l]) << 32; bits; bits &= bits - 1) {
-            const int q = std::countr_zero(bits);
-            const int index = (b.y0[l] + (q >> 3) - rect.y0) * kTileSize + (b.x0[l] + (q & 7) - rect.x0);
-            if (b.z[q][l] < buf.depth[index]) {
-              buf.depth[index] = b.z[q][l];
-              buf.id[index] = id;
-              won = true;
+          for (int s = 0; s < (pattern ? pattern->count : 1); ++s) {
+            float* depth = pattern ? buf.samples.depth_plane(s) : buf.depth;
+            std::uint32_t* ids = pattern ? buf.samples.id_plane(s) : buf.id;
+            const std::uint64_t mask = b.covered[s][0][l] | std::uint64_t(b.covered[s][1][l]) << 32;
+            for (std::uint64_t bits = mask; bits; bits &= bits - 1) {
+              const int q = std::countr_zero(bits);
+              const int index = (b.y0[s][l] + q / kBatchBox - rect.y0) * kTileSize + (b.x0[s][l] + q % kBatchBox - rect.x0);
+              if (b.z[s][q][l] < depth[index]) {
+                depth[index] = b.z[s][q][l];
+                ids[index] = id;
+                won = true;
+              }
             }
           }
           if (!won) continue;

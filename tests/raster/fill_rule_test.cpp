@@ -226,6 +226,31 @@ TEST(RasterFillRule, SmallTrianglesOfOneDrawKeepDepthOrderAndCoverage) {
   EXPECT_GT(red, 3000);      // 70^2 minus the blue square with its border
 }
 
+TEST(RasterFillRule, SmallTrianglesOfOneDrawCoverEachSampleOnce) {
+  // The same with 4x multisampling (standard positions, 1/16 pixel from the
+  // centre, window y down: (-2, 6), (6, 2), (-6, -2), (2, -6)): a red grid
+  // and a coincident green one drawn after it over x, y in 4.5 .. 74.5.
+  // Every sample inside is red (covered, ties keep the first); the pixels
+  // of column 4, whose centre lies on the left border, have the two samples
+  // right of it inside (x offsets 6/16 and 2/16), so resolve to red 0.5,
+  // and so do those of column 74 (offsets -2/16 and -6/16 left of it).
+  const int size = 80;
+  Scene s = pixel_scene(size);
+  s.msaa = 4;
+  s.materials = {emissive({1, 0, 0}), emissive({0, 1, 0})};
+  const Grid g = jittered_grid(s, 28, 4.5, 2.5, 150, 3);
+  add_triangles(s, g.positions, g.triangles, 0);
+  add_triangles(s, g.positions, g.triangles, 1);
+  const Image image = render(s);
+  for (int y = 5; y < 74; ++y) {
+    for (int x = 5; x < 74; ++x) EXPECT_EQ(image.at(x, y), glm::vec3(1, 0, 0)) << x << "," << y;
+    EXPECT_EQ(image.at(4, y), glm::vec3(0.5f, 0, 0)) << y;
+    EXPECT_EQ(image.at(74, y), glm::vec3(0.5f, 0, 0)) << y;
+    EXPECT_EQ(image.at(3, y), glm::vec3(0)) << y;
+    EXPECT_EQ(image.at(75, y), glm::vec3(0)) << y;
+  }
+}
+
 }  // namespace
 }  // namespace valgus
 
