@@ -346,6 +346,7 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 // kBatchSamples samples), sample s of a pixel is its centre in the triangle
 // moved by minus the sample's offset, as rasterize_samples() does: the
 // original edge functions at the centre plus the offset.
+template <int kSamples>
 void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* pattern, SmallBatch& b) {
   const DI di;
   const DU du;
@@ -376,11 +377,11 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   MI fast = hn::And(lanes, hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)));
   // Each sample's pixel box (pixel_box() of the moved corners), clipped to
   // the tile (end exclusive): the first and one less than the count.
-  const int samples = pattern ? pattern->count : 1;
+  constexpr int samples = kSamples;
   VI bx0[kBatchSamples], by0[kBatchSamples], w[kBatchSamples], h[kBatchSamples];
   std::int32_t sx[kBatchSamples], sy[kBatchSamples];  // the sample's offset, 1/256 pixel
   for (int s = 0; s < samples; ++s) {
-    const WindowOffset o = pattern ? window_offset(*pattern, s) : WindowOffset{0, 0};
+    const WindowOffset o = kSamples > 1 ? window_offset(*pattern, s) : WindowOffset{0, 0};
     sx[s] = subpixel_offset(o.x), sy[s] = subpixel_offset(o.y);
     const VI mlo_x = hn::Sub(lo_x, hn::Set(di, sx[s])), mhi_x = hn::Sub(hi_x, hn::Set(di, sx[s]));
     const VI mlo_y = hn::Sub(lo_y, hn::Set(di, sy[s])), mhi_y = hn::Sub(hi_y, hn::Set(di, sy[s]));
@@ -409,7 +410,7 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   const auto dzr1 = hn::Sub(z1, z0), dzr2 = hn::Sub(z2, z0);
   // The planes' origin: the box's first centre (bary_planes() in
   // rasterize()), multisampled the tile's first centre (rasterize_samples()).
-  const VI px = pattern ? hn::Set(di, rect.x0) : bx0[0], py = pattern ? hn::Set(di, rect.y0) : by0[0];
+  const VI px = kSamples > 1 ? hn::Set(di, rect.x0) : bx0[0], py = kSamples > 1 ? hn::Set(di, rect.y0) : by0[0];
   const VI pcx = hn::Add(hn::ShiftLeft<kSubpixelBits>(px), half), pcy = hn::Add(hn::ShiftLeft<kSubpixelBits>(py), half);
   const VI tx = hn::Sub(px, hn::Set(di, rect.x0)), ty = hn::Sub(py, hn::Set(di, rect.y0));
   VI u[3];  // unbiased edge values at the planes' origin
@@ -448,14 +449,17 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
     // triangle's at its centre; the fill rule's bias is the same).
     const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0[s]), hn::Set(di, kSubpixel / 2 + sx[s]));
     const VI oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0[s]), hn::Set(di, kSubpixel / 2 + sy[s]));
-    const EdgeSteps e[3] = {Steps(di, rx1, ry1, rx2, ry2, ox, oy), Steps(di, rx2, ry2, x0, y0, ox, oy),
-                            Steps(di, x0, y0, rx1, ry1, ox, oy)};
+    // One sample: the planes' origin is this point, their edges these.
+    const EdgeSteps e[3] = {kSamples > 1 ? Steps(di, rx1, ry1, rx2, ry2, ox, oy) : steps[0],
+                            kSamples > 1 ? Steps(di, rx2, ry2, x0, y0, ox, oy) : steps[1],
+                            kSamples > 1 ? Steps(di, x0, y0, rx1, ry1, ox, oy) : steps[2]};
     // Centres row by row up to the largest box of the batch's lanes.
     const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w[s])));
     const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h[s])));
     VI covered[2] = {zero, zero};
     VI row[3] = {e[0].e, e[1].e, e[2].e};
-    VI row1 = EdgeFunction(rx2, ry2, x0, y0, ox, oy), row2 = EdgeFunction(x0, y0, rx1, ry1, ox, oy);  // unbiased
+    VI row1 = kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1];  // unbiased
+    VI row2 = kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2];
     for (int j = 0; j <= last_j; ++j) {
       const MI row_in = hn::Gt(h[s], hn::Set(di, j - 1));
       VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
@@ -518,7 +522,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     if (bin.empty()) continue;
     BinReader reader(frame, chunk);
 #if HWY_TARGET != HWY_SCALAR
-    if ((!pattern || pattern->count <= kBatchSamples) && hn::Lanes(DI()) <= kBatch) {
+    if ((!pattern || pattern->count == 2 || pattern->count == 4) && hn::Lanes(DI()) <= kBatch) {
       const int lanes = static_cast<int>(hn::Lanes(DI()));
       SmallBatch b;
       for (std::size_t next = 0; next < bin.size();) {
@@ -539,7 +543,14 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
         for (int l = b.count; l < lanes; ++l)
           for (int k = 0; k < 3; ++k) b.vertex[k][l] = 0;
         b.fast = 0;
-        if (b.candidate) SmallTriangles(frame, rect, pattern, b);
+        if (b.candidate) {
+          if (!pattern)
+            SmallTriangles<1>(frame, rect, pattern, b);
+          else if (pattern->count == 2)
+            SmallTriangles<2>(frame, rect, pattern, b);
+          else
+            SmallTriangles<4>(frame, rect, pattern, b);
+        }
         for (int l = 0; l < b.count; ++l) {
           const std::uint64_t bit = std::uint64_t(1) << l;
           if (!(b.fast & bit)) {
