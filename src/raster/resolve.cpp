@@ -258,10 +258,6 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       }
       if (textured) {
         const int dx = x - rect.x0, dy = y - rect.y0;
-        if (!frame.shadows) {
-          out.put(x, y, textured_entry_color(frame, entry, dx, dy));
-          continue;
-        }
         if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, rect, out);
         const glm::vec3 b = barycentrics(entry, dx, dy);
         const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));

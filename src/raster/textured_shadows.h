@@ -1,9 +1,12 @@
 #pragma once
-// Shadows on textured Phong pixels: each pixel's maps are read when it is
-// gathered (its terms and normal-mapped normal stored), then the batch asks
-// the frame's LightVisibility once, as untextured batches do (one virtual
-// call per batch, shadowed_lighting.h), and each point is lit by the scalar
-// illuminate() with its own visibility.
+// Textured Phong pixels, lit in batches: each pixel's maps are read when it
+// is gathered (textured_point: its terms and normal-mapped normal), then the
+// batch is lit at once. gltf-pbr points (glTF's textured materials) go
+// through the SIMD lighting kernel with per-point materials
+// (shading::GltfPointMaterial: base colour, metallic, alpha, constant term);
+// any other model's points through the scalar illuminate(). With shadows
+// the batch first asks the frame's LightVisibility once, as untextured
+// batches do (one virtual call per batch, shadowed_lighting.h).
 #include "raster/shadowed_lighting.h"
 #include "raster/textured_pixel.h"
 
@@ -14,10 +17,12 @@ namespace valgus::raster {
 inline constexpr int kTexturedBatch = 256;
 
 struct TexturedBatch : shading::PointArrays<kTexturedBatch>, ShadowInputs<kTexturedBatch> {
-  shading::SurfaceTerms terms[kTexturedBatch];
+  shading::GltfPointArrays<kTexturedBatch> gltf;  // of the gltf-pbr points
+  shading::SurfaceTerms terms[kTexturedBatch];    // of the other points only
   ReflectionModel model[kTexturedBatch];
   std::uint16_t pixel[kTexturedBatch];  // tile-local pixel index
   int count = 0;
+  int others = 0;  // points not gltf-pbr (lit by the scalar path)
 
   // p: the point; g: the geometric normal on the visible side (rays start
   // along it); key: the frame pixel index (seeds soft shadows).
@@ -26,13 +31,20 @@ struct TexturedBatch : shading::PointArrays<kTexturedBatch>, ShadowInputs<kTextu
     const int i = count++;
     set(i, p, t.n);
     set_shadow(i, g, key);
-    terms[i] = t.terms;
+    if (m == ReflectionModel::gltf_pbr) {
+      gltf.set(i, t.terms);
+    } else {
+      terms[i] = t.terms;
+      ++others;
+    }
     model[i] = m;
     pixel[i] = local;
   }
 };
 
-// Fills r, g, b of the batch's points, shadowed by frame.shadows (not null).
+// Fills r, g, b of the batch's points, shadowed by frame.shadows when the
+// frame has shadows; then the batch is empty of other-model points (count
+// is left for the caller, which reads the colours).
 void light_textured_batch(const Frame& frame, TexturedBatch& batch);
 
 }  // namespace valgus::raster

@@ -103,7 +103,7 @@ struct TileBuffers {
   std::vector<TileEntry> entries;
   std::vector<BlendTriangle> blend;  // in submission order until sorted back to front
   PhongPoints phong;
-  TexturedBatch textured;  // textured Phong pixels awaiting their shadow query
+  TexturedBatch textured;  // textured Phong pixels awaiting their lighting (textured_shadows.h)
   std::uint32_t flat_entry[kTileSize * kTileSize];  // the entry each point of a flat batch lights
   float color[kTileSize * kTileSize * 3];  // shaded linear RGB, for 8-bit output
   SampleBuffers samples;                   // multisampling only
