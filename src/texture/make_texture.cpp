@@ -87,7 +87,7 @@ Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const 
   // rounding does not accumulate down the chain), rounded to codes.
   texture.storage = TexelStorage::rgba8;
   TextureLevel codes{level.width, level.height, {}, {}};
-  codes.rgba8.resize(std::size_t(image.width) * image.height);
+  codes.rgba8 = code_storage(std::size_t(image.width) * image.height);
   const int n = image.channels;
   const std::uint8_t* c = image.samples.data();
   for (std::size_t i = 0; i < codes.rgba8.size(); ++i, c += n) {

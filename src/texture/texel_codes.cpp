@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace valgus {
 namespace {
 
@@ -23,6 +27,19 @@ unsigned linear_code(float v) { return static_cast<unsigned>(std::lround(std::cl
 
 }  // namespace
 
+std::vector<std::uint32_t> code_storage(std::size_t count) {
+  std::vector<std::uint32_t> codes;
+  codes.reserve(count);  // allocated, not yet touched
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(codes.data()) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(codes.data() + count)) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+  codes.resize(count);
+  return codes;
+}
+
 const TexelCodeTables& texel_code_tables() {
   static const TexelCodeTables tables = make_tables();
   return tables;
@@ -30,7 +47,7 @@ const TexelCodeTables& texel_code_tables() {
 
 std::vector<std::uint32_t> encode_rgba8(const std::vector<float>& texels, int channels, TextureEncoding encoding) {
   const std::size_t count = texels.size() / channels;
-  std::vector<std::uint32_t> codes(count);
+  std::vector<std::uint32_t> codes = code_storage(count);
   const bool srgb = encoding == TextureEncoding::srgb, has_alpha = channels == 2 || channels == 4;
   const int colour = has_alpha ? channels - 1 : channels;
   const auto colour_code = [srgb](float v) { return srgb ? unsigned(srgb_encode_8bit(v)) : linear_code(v); };

@@ -23,6 +23,13 @@ inline std::uint32_t pack_rgba8(unsigned r, unsigned g, unsigned b, unsigned a) 
   return r | g << 8 | b << 16 | a << 24;
 }
 
+// `count` words for a level's codes, asked to be backed by 2 MiB pages
+// where the system allows it (Linux: madvise(MADV_HUGEPAGE) before the
+// first touch): a 2048-wide level's rows are 8 KiB apart, so with 4 KiB
+// pages every texel row a bilinear footprint reads is another TLB entry.
+// A hint: the codes are the same either way.
+std::vector<std::uint32_t> code_storage(std::size_t count);
+
 // A float level (`channels` floats a texel, linear light) as rgba8 codes:
 // RGB of sRGB textures encoded exactly (srgb_encode_8bit: the nearest code
 // of the curve), linear RGB and alpha as round(255 clamp(v, 0, 1)); grey
