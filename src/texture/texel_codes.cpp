@@ -1,11 +1,10 @@
 #include "texture/texel_codes.h"
 
-#include <valgus/image.h>
+#include "image/srgb_code.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cmath>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -18,12 +17,15 @@ TexelCodeTables make_tables() {
   TexelCodeTables t;
   for (unsigned c = 0; c < 256; ++c) {
     t.srgb[c] = srgb_code_to_linear(c, 255);
-    t.linear[c] = static_cast<float>(static_cast<double>(c) / 255);
   }
   return t;
 }
 
-unsigned linear_code(float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); }
+// round(255 clamp(v, 0, 1)), halves away from zero as std::lround: x + 1/2
+// is exact in double for a float x >= 0, so truncating it is the rounding.
+unsigned linear_code(float v) {
+  return static_cast<unsigned>(static_cast<double>(std::clamp(v, 0.0f, 1.0f) * 255) + 0.5);
+}
 
 }  // namespace
 
@@ -50,7 +52,8 @@ std::vector<std::uint32_t> encode_rgba8(const std::vector<float>& texels, int ch
   std::vector<std::uint32_t> codes = code_storage(count);
   const bool srgb = encoding == TextureEncoding::srgb, has_alpha = channels == 2 || channels == 4;
   const int colour = has_alpha ? channels - 1 : channels;
-  const auto colour_code = [srgb](float v) { return srgb ? unsigned(srgb_encode_8bit(v)) : linear_code(v); };
+  const SrgbCodeTable& srgb_code = srgb_code_table();  // srgb_encode_8bit's table, looked up once
+  const auto colour_code = [&](float v) { return srgb ? unsigned(srgb_code(v)) : linear_code(v); };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
       const float* t = texels.data() + i * channels;
