@@ -56,6 +56,20 @@ TEST(TextureRender, TexelCentresLandOnPixelCentres) {
     for (int x = 0; x < 32; ++x) ASSERT_NEAR(image.at(x, y).x, 1 + x + 32 * y, 1e-3) << x << "," << y;
 }
 
+// A map that reads TEXCOORD_1: the quad's second UV set mirrors the first
+// (u1 = 1 - u0), so pixel (x, y) shows texel (31 - x, y); its centre is
+// again a texel centre, and |du1/dx| = 1/32 keeps lambda = 0.
+TEST(TextureRender, SecondUvSetReadWhereTheMapAsksForIt) {
+  const Sampler trilinear = {TextureWrap::repeat, TextureWrap::repeat, MagFilter::linear,
+                             MinFilter::linear_mipmap_linear};
+  Scene s = textured_quad(32, numbered(32, 32, trilinear));
+  s.meshes[0].uv1 = {{1, 1}, {0, 1}, {0, 0}, {1, 0}};
+  s.materials[0].textures[TextureSlot::emissive].texcoord = 1;
+  const Image image = render(s, {1});
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) ASSERT_NEAR(image.at(x, y).x, 1 + (31 - x) + 32 * y, 1e-3) << x << "," << y;
+}
+
 // A 4 x 4 texture magnified 8 times with NEAREST: pixel (x, y) shows texel
 // (floor(x / 8), floor(y / 8)) (no pixel centre lies on a texel edge).
 TEST(TextureRender, NearestMagnificationByEight) {
