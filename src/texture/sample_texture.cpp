@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace valgus {
 namespace {
@@ -100,36 +99,17 @@ glm::vec4 sample_float(const Texture& texture, const TexelFootprint& f) {
   });
 }
 
-// The four codes of a word as floats c / 255, all lanes at once: the
-// correctly rounded quotient of an exact integer, the value of the linear
-// table (TexelCodeTables::linear) without its four loads.
-using Codes = std::uint8_t __attribute__((vector_size(4)));
-using Lanes = float __attribute__((vector_size(16)));
-glm::vec4 linear_codes(std::uint32_t t) {
-  Codes c;
-  std::memcpy(&c, &t, 4);
-  const Lanes v = __builtin_convertvector(c, Lanes) / 255.0f;
-  glm::vec4 out;
-  std::memcpy(&out, &v, sizeof out);
-  return out;
-}
-
-// rgba8: one 4-byte load a texel. Linear textures' codes are c / 255 in
-// every channel; sRGB textures' R, G, B go through the 256-entry sRGB table
-// (their alpha is linear).
-template <TextureEncoding Encoding>
+// rgba8: one 4-byte load a texel, each code decoded by a 256-entry table
+// (RGB through the texture's own: sRGB or linear; alpha always linear).
 glm::vec4 sample_rgba8(const Texture& texture, const TexelFootprint& f) {
-  const float* srgb = texel_code_tables().srgb;
+  const TexelCodeTables& tables = texel_code_tables();
+  const float* rgb = texture.encoding == TextureEncoding::srgb ? tables.srgb : tables.linear;
+  const float* a = tables.linear;
   return sample_levels(f, [&](int d) {
     const TextureLevel& l = texture.levels[d];
-    return [data = l.rgba8.data(), width = std::size_t(l.width), srgb](int i, int j) {
+    return [data = l.rgba8.data(), width = std::size_t(l.width), rgb, a](int i, int j) {
       const std::uint32_t t = data[std::size_t(j) * width + i];
-      if constexpr (Encoding == TextureEncoding::linear) {
-        return linear_codes(t);
-      } else {
-        return glm::vec4(srgb[t & 0xff], srgb[(t >> 8) & 0xff], srgb[(t >> 16) & 0xff],
-                         static_cast<float>(t >> 24) / 255.0f);
-      }
+      return glm::vec4(rgb[t & 0xff], rgb[(t >> 8) & 0xff], rgb[(t >> 16) & 0xff], a[t >> 24]);
     };
   });
 }
@@ -178,10 +158,7 @@ TexelFootprint texel_footprint(const Texture& texture, glm::vec2 uv, float lambd
 }
 
 glm::vec4 sample_footprint(const Texture& texture, const TexelFootprint& f) {
-  if (texture.storage == TexelStorage::rgba8) {
-    return texture.encoding == TextureEncoding::srgb ? sample_rgba8<TextureEncoding::srgb>(texture, f)
-                                                     : sample_rgba8<TextureEncoding::linear>(texture, f);
-  }
+  if (texture.storage == TexelStorage::rgba8) return sample_rgba8(texture, f);
   switch (texture.channels) {
     case 1: return sample_float<1>(texture, f);
     case 2: return sample_float<2>(texture, f);

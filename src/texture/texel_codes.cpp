@@ -17,6 +17,7 @@ TexelCodeTables make_tables() {
   TexelCodeTables t;
   for (unsigned c = 0; c < 256; ++c) {
     t.srgb[c] = srgb_code_to_linear(c, 255);
+    t.linear[c] = static_cast<float>(static_cast<double>(c) / 255);
   }
   return t;
 }

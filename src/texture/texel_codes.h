@@ -9,12 +9,14 @@
 
 namespace valgus {
 
-// Every 8-bit code's sRGB value: srgb[c] = srgb_code_to_linear(c, 255)
-// (the exact IEC 61966-2-1 curve, rounded once to float), what GL's
-// SRGB8_ALPHA8 returns for each colour code. Linear codes need no table:
-// c / 255.0f in float is the correctly rounded c / 255 (what RGBA8 returns).
+// Every 8-bit code's value: srgb[c] = srgb_code_to_linear(c, 255) (the exact
+// IEC 61966-2-1 curve, rounded once to float), linear[c] = float(c / 255).
+// What GL's SRGB8_ALPHA8 and RGBA8 formats return for each code. (Four table
+// loads a texel: converting the four bytes in lanes and dividing by 255
+// measured no faster, docs/performance.md.)
 struct TexelCodeTables {
   float srgb[256];
+  float linear[256];
 };
 const TexelCodeTables& texel_code_tables();
 
