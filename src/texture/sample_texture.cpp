@@ -22,6 +22,14 @@ double texel_coordinate(float s, int size) {
   return std::clamp(double(s) * size, -0x1p40, 0x1p40);
 }
 
+// floor(x) for |x| <= 2^40 (texel_coordinate's range): truncation, one
+// less below zero where it rounded up; exact, and no call to libm's floor
+// (the baseline x86-64 build has no rounding instruction).
+std::int64_t floor_to_int(double x) {
+  const auto i = static_cast<std::int64_t>(x);
+  return i - (static_cast<double>(i) > x ? 1 : 0);
+}
+
 // wrap_texel, with repeat over a power-of-two size as a mask (the same
 // value: two's complement i & (size - 1) is i mod size, also for i < 0).
 int wrap(std::int64_t i, int size, TextureWrap mode) {
@@ -30,8 +38,8 @@ int wrap(std::int64_t i, int size, TextureWrap mode) {
 }
 
 TexelFootprint::Taps nearest_taps(const Sampler& s, const TextureLevel& level, glm::vec2 uv) {
-  const auto i = static_cast<std::int64_t>(std::floor(texel_coordinate(uv.x, level.width)));
-  const auto j = static_cast<std::int64_t>(std::floor(texel_coordinate(uv.y, level.height)));
+  const std::int64_t i = floor_to_int(texel_coordinate(uv.x, level.width));
+  const std::int64_t j = floor_to_int(texel_coordinate(uv.y, level.height));
   TexelFootprint::Taps t;
   t.i0 = t.i1 = wrap(i, level.width, s.wrap_s);
   t.j0 = t.j1 = wrap(j, level.height, s.wrap_t);
@@ -42,11 +50,10 @@ TexelFootprint::Taps nearest_taps(const Sampler& s, const TextureLevel& level, g
 TexelFootprint::Taps linear_taps(const Sampler& s, const TextureLevel& level, glm::vec2 uv) {
   const double u = texel_coordinate(uv.x, level.width) - 0.5;
   const double v = texel_coordinate(uv.y, level.height) - 0.5;
-  const double fu = std::floor(u), fv = std::floor(v);
-  const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
+  const std::int64_t i = floor_to_int(u), j = floor_to_int(v);
   TexelFootprint::Taps t;
-  t.alpha = static_cast<float>(u - fu);
-  t.beta = static_cast<float>(v - fv);
+  t.alpha = static_cast<float>(u - static_cast<double>(i));
+  t.beta = static_cast<float>(v - static_cast<double>(j));
   t.i0 = wrap(i, level.width, s.wrap_s);
   t.i1 = wrap(i + 1, level.width, s.wrap_s);
   t.j0 = wrap(j, level.height, s.wrap_t);
