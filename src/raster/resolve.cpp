@@ -234,7 +234,10 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
     for (int x = rect.x0; x < rect.x1; ++x) {
       if (ids[x] == TileBuffers::kEmpty) {
-        out.put_background(x, y);
+        // The background up to the next surface pixel, found 16 ids at a time.
+        const int end = run_end(ids, x, rect.x1);
+        for (; x < end; ++x) out.put_background(x, y);
+        --x;
         continue;
       }
       const TileEntry& entry = buf.entries[ids[x]];
