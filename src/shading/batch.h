@@ -19,7 +19,8 @@ namespace valgus::shading {
 // length rule as PointBatch below (at least round_up_to_batch(count)
 // elements; lanes past count are computed on whatever they hold and
 // ignored). When PointBatch::gltf points here and the model is
-// ReflectionModel::gltf_pbr, point i is lit as the scalar
+// ReflectionModel::gltf_pbr, point i is lit (to the kernel's few ulp) as
+// the scalar
 //   illuminate<gltf_pbr>(s_i, lights, p_i, n_i, normalize(eye - p_i))
 // (with the batch's `visible` factors) where s_i is
 //   s_i.base                  = (constant_r, constant_g, constant_b)[i]
