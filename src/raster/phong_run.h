@@ -4,8 +4,8 @@
 // (tile_interpolate.h, barycentrics()), mapped back into the original
 // triangle when it was clipped, then the world position and the unit normal
 // interpolated from the triangle's three vertices (interpolate() and
-// glm::normalize). SIMD-wide (phong_run_kernel.h, one copy per instruction
-// set), with the scalar functions' operations in their order and nothing
+// glm::normalize). SIMD-wide, up to 8 pixels a vector (phong_run_kernel.h,
+// one copy per instruction set), with the scalar functions' operations in their order and nothing
 // fused (-ffp-contract=off), so the same bits as one barycentrics(),
 // interpolate() and glm::normalize() per pixel.
 #include "raster/raster_triangle.h"

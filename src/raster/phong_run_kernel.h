@@ -11,7 +11,11 @@ HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-using D = hn::ScalableTag<float>;
+// At most 8 lanes: a run is 2-6 pixels on a dense mesh, and on AVX-512 a
+// 16-lane division or square root costs twice an 8-lane one for lanes that
+// are mostly past the run's end (perf on sphere-grid: the kernel's samples
+// 1145/661 with 16 lanes, 481/469 with 8, 576/511 with 4).
+using D = hn::CappedTag<float, 8>;
 using V = hn::Vec<D>;
 
 // (b0 a0 + b1 a1) + b2 a2, interpolate()'s order.
