@@ -17,7 +17,7 @@ namespace valgus {
 // What the textures of one model file may hold together: the memory limit
 // (--max-memory) less what loading its geometry was estimated to need. Each
 // texture is charged, from its image header, before its samples are
-// allocated: its decoded codes, float texels and mip chain
+// allocated: its decoded codes, its texels (texture_bytes) and mip chain
 // (docs/robustness.md).
 class TextureBudget {
  public:
