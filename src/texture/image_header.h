@@ -35,9 +35,11 @@ DecodedImage decode_image(const std::uint8_t* bytes, std::size_t size, const std
 std::uint64_t decoded_image_bytes(const ImageHeader& header);
 
 // Bytes of texels make_texture will hold for an image with this header: its
-// float level 0 and, when the sampler's minification filter uses mipmaps,
+// level 0 (rgba8, 4 bytes a texel, for 8-bit images; `channels` floats for
+// 16-bit ones) and, when the sampler's minification filter uses mipmaps,
 // every level of the chain (summed level by level, not bounded by 4/3: a
-// 16384 x 1 image's chain is twice its level 0).
+// 16384 x 1 image's chain is twice its level 0), plus, for an 8-bit image
+// with a chain, the float level 0 the chain is built from, held meanwhile.
 std::uint64_t texture_bytes(const ImageHeader& header, const Sampler& sampler);
 
 }  // namespace valgus

@@ -38,8 +38,10 @@ std::uint64_t texture_bytes(const ImageHeader& header, const Sampler& sampler) {
     h = std::max<std::uint64_t>(1, h / 2);
     texels += w * h;
   }
-  // rgba8 for 8-bit images: one 4-byte word a texel whatever the channels.
-  if (header.bit_depth == 8) return texels * sizeof(std::uint32_t);
+  const std::uint64_t level0_floats = std::uint64_t(header.width) * header.height * header.channels * sizeof(float);
+  // rgba8 for 8-bit images: one 4-byte word a texel whatever the channels,
+  // and while the chain is built, the float level 0 it is built from.
+  if (header.bit_depth == 8) return texels * sizeof(std::uint32_t) + (uses_mipmaps(sampler.min) ? level0_floats : 0);
   return texels * std::uint64_t(header.channels) * sizeof(float);
 }
 
@@ -59,7 +61,10 @@ Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const 
   TextureLevel level;
   level.width = image.width;
   level.height = image.height;
-  const std::size_t count = std::size_t(image.width) * image.height * image.channels;
+  // Level 0 in float: the texture itself for 16-bit images, what an 8-bit
+  // image's mip chain is built from (not made when it has no chain).
+  const bool floats = image.bit_depth == 16 || uses_mipmaps(sampler.min);
+  const std::size_t count = floats ? std::size_t(image.width) * image.height * image.channels : 0;
   level.texels.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     unsigned code;

@@ -72,18 +72,19 @@ TEST(TextureMemory, BytesOfTheMipChainLevelByLevel) {
   Sampler mipmapped;  // glTF's default: trilinear
   Sampler flat;
   flat.min = MinFilter::linear;
-  // 8-bit images keep rgba8 codes, 4 bytes a texel whatever the channels.
-  // 4 x 4 RGBA: levels of 16, 4 and 1 texels.
-  EXPECT_EQ(texture_bytes({4, 4, 4, 8}, mipmapped), (16u + 4 + 1) * 4);
+  // 8-bit images keep rgba8 codes, 4 bytes a texel whatever the channels;
+  // with a chain, their float level 0 (channels x 4 bytes a texel) is held
+  // while it is built. 4 x 4 RGBA: levels of 16, 4 and 1 texels.
+  EXPECT_EQ(texture_bytes({4, 4, 4, 8}, mipmapped), (16u + 4 + 1) * 4 + 16 * 16);
   EXPECT_EQ(texture_bytes({4, 4, 4, 8}, flat), 16u * 4);
   // 16-bit images become floats: 4 floats of 4 bytes each.
   EXPECT_EQ(texture_bytes({4, 4, 4, 16}, mipmapped), (16u + 4 + 1) * 16);
   EXPECT_EQ(texture_bytes({4, 4, 1, 16}, flat), 16u * 4);
   // 16384 x 1 grey: 16384 + 8192 + ... + 1 = 32767 texels, twice level 0
   // (a 4/3 bound would be wrong here).
-  EXPECT_EQ(texture_bytes({16384, 1, 1, 8}, mipmapped), 32767u * 4);
+  EXPECT_EQ(texture_bytes({16384, 1, 1, 8}, mipmapped), 32767u * 4 + 16384 * 4);
   // 5 x 3: 15, then 2 x 1, then 1 x 1 (floor, never below 1); RGB in 4 bytes.
-  EXPECT_EQ(texture_bytes({5, 3, 3, 8}, mipmapped), (15u + 2 + 1) * 4);
+  EXPECT_EQ(texture_bytes({5, 3, 3, 8}, mipmapped), (15u + 2 + 1) * 4 + 15 * 12);
   EXPECT_EQ(texture_bytes({5, 3, 3, 16}, mipmapped), (15u + 2 + 1) * 12);
   EXPECT_EQ(decoded_image_bytes({5, 3, 3, 16}), 90u);
 }
@@ -117,8 +118,9 @@ TEST(TextureMemory, HeaderCheckSeesTheDeliveredChannelsBeforeDecoding) {
 }
 
 // 4096 x 4096 RGBA announced by a 60-byte file: codes 64 MiB, rgba8 level 0
-// 64 MiB, its mip chain (4^-1 + 4^-2 + ... of it) 21.3 MiB more: 149.3 MiB,
-// refused under a 128 MiB limit from the header alone.
+// 64 MiB, its mip chain (4^-1 + 4^-2 + ... of it) 21.3 MiB more, the float
+// level 0 the chain is built from 256 MiB: 405.3 MiB, refused under a
+// 128 MiB limit from the header alone.
 TEST(TextureMemory, GltfTextureBeyondTheMemoryLimitFromItsHeader) {
   test::TempDir dir;
   dir.write("model/big.png", png_header_only(4096, 4096, PNG_COLOR_TYPE_RGBA));
@@ -126,16 +128,17 @@ TEST(TextureMemory, GltfTextureBeyondTheMemoryLimitFromItsHeader) {
   LoadOptions limit;
   limit.max_memory = 128ull << 20;
   test::error_of([&] { read_mesh_file(path, limit); },
-                 {path + ": material \"Tex\": ", "big.png: a 4096 x 4096 image with 4 channels: loading would need about 149.3",
+                 {path + ": material \"Tex\": ", "big.png: a 4096 x 4096 image with 4 channels: loading would need about 405.3",
                   "more than the memory limit of 128.0 MiB (--max-memory)"});
   // With room for it, the same file gets as far as its (missing) pixels.
   limit.max_memory = 1ull << 30;
   test::error_of([&] { read_mesh_file(path, limit); }, {"big.png: corrupt PNG: "});
 }
 
-// Textures add up: two 256 x 256 RGBA images cost 256 KiB of codes and
-// 4 x 87381 bytes = 341.3 KiB of rgba8 texels each (597.3 KiB); both
-// (1.17 MiB) fit 2 MiB, the second does not fit 1 MiB.
+// Textures add up: two 256 x 256 RGBA images cost 256 KiB of codes,
+// 4 x 87381 bytes = 341.3 KiB of rgba8 texels and 1 MiB of float level 0
+// while the chain is built, each (1.58 MiB); both fit 4 MiB, the second
+// does not fit 2.5 MiB.
 TEST(TextureMemory, TexturesOfOneFileAddUp) {
   test::TempDir dir;
   const std::string png = as_string(write_test_png(256, 256, PNG_COLOR_TYPE_RGBA, 8, std::vector<std::uint16_t>(256 * 256 * 4, 7)));
@@ -150,9 +153,9 @@ TEST(TextureMemory, TexturesOfOneFileAddUp) {
                                    {"emissiveTexture", {{"index", 1}}}}});
   const std::string path = dir.write("model/two.gltf", doc.dump());
   LoadOptions limit;
-  limit.max_memory = 2ull << 20;
+  limit.max_memory = 4ull << 20;
   EXPECT_EQ(read_mesh_file(path, limit).textures.size(), 2u);
-  limit.max_memory = 1ull << 20;
+  limit.max_memory = 5ull << 19;
   test::error_of([&] { read_mesh_file(path, limit); }, {"emissive", "b.png: a 256 x 256 image with 4 channels"});
 }
 
