@@ -11,7 +11,9 @@ namespace valgus {
 
 // Every 8-bit code's value: srgb[c] = srgb_code_to_linear(c, 255) (the exact
 // IEC 61966-2-1 curve, rounded once to float), linear[c] = float(c / 255).
-// What GL's SRGB8_ALPHA8 and RGBA8 formats return for each code.
+// What GL's SRGB8_ALPHA8 and RGBA8 formats return for each code. (Four table
+// loads a texel: converting the four bytes in lanes and dividing by 255
+// measured no faster, docs/performance.md.)
 struct TexelCodeTables {
   float srgb[256];
   float linear[256];
@@ -22,6 +24,13 @@ const TexelCodeTables& texel_code_tables();
 inline std::uint32_t pack_rgba8(unsigned r, unsigned g, unsigned b, unsigned a) {
   return r | g << 8 | b << 16 | a << 24;
 }
+
+// `count` words for a level's codes, asked to be backed by 2 MiB pages
+// where the system allows it (Linux: madvise(MADV_HUGEPAGE) before the
+// first touch): a 2048-wide level's rows are 8 KiB apart, so with 4 KiB
+// pages every texel row a bilinear footprint reads is another TLB entry.
+// A hint: the codes are the same either way.
+std::vector<std::uint32_t> code_storage(std::size_t count);
 
 // A float level (`channels` floats a texel, linear light) as rgba8 codes:
 // RGB of sRGB textures encoded exactly (srgb_encode_8bit: the nearest code
