@@ -71,12 +71,14 @@ double mesh_mb(const valgus::Scene& scene) {
   return bytes / (1024.0 * 1024.0);
 }
 
-// Bytes of the decoded textures as valgus holds them (float texels of every
-// mip level): part of what a textured scene must keep in memory.
+// Bytes of the decoded textures as valgus holds them (every mip level, as
+// float texels or as 8-bit codes): part of what a textured scene must keep
+// in memory.
 double texture_mb(const valgus::Scene& scene) {
   size_t bytes = 0;
   for (const valgus::Texture& t : scene.textures)
-    for (const valgus::TextureLevel& level : t.levels) bytes += level.texels.size() * sizeof(float);
+    for (const valgus::TextureLevel& level : t.levels)
+      bytes += level.texels.size() * sizeof(float) + level.rgba8.size() * sizeof(level.rgba8[0]);
   return bytes / (1024.0 * 1024.0);
 }
 

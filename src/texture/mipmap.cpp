@@ -43,28 +43,30 @@ TextureLevel next_mip_level(const TextureLevel& level, int channels) {
   next.height = std::max(1, level.height / 2);
   const std::vector<Tap> tx = box_taps(level.width, next.width);
   const std::vector<Tap> ty = box_taps(level.height, next.height);
-  // Rows filtered along x first, kept in double so that the two passes round once.
-  // Rows are independent in each pass: a 2048 x 2048 level is built on all
-  // threads (loading DamagedHelmet builds five chains).
-  std::vector<double> rows(std::size_t(level.height) * next.width * channels);
-  tbb::parallel_for(0, level.height, [&](int y) {
-    const float* src = level.texels.data() + std::size_t(y) * level.width * channels;
-    for (int i = 0; i < next.width; ++i) {
-      for (int c = 0; c < channels; ++c) {
-        double sum = 0;
-        for (int k = 0; k < tx[i].count; ++k) sum += tx[i].weight[k] * src[(tx[i].first + k) * channels + c];
-        rows[(std::size_t(y) * next.width + i) * channels + c] = sum;
-      }
-    }
-  });
+  // Each new row j: the parent rows under its footprint filtered along x
+  // (in double, so that the two passes round once), then those rows summed
+  // along y. A parent row is filtered once per new row that reads it (once
+  // for even heights), so nothing of the size of a level is held besides the
+  // result. Rows are independent: a 2048 x 2048 level is built on all threads
+  // (loading DamagedHelmet builds five chains).
   next.texels.resize(std::size_t(next.width) * next.height * channels);
   tbb::parallel_for(0, next.height, [&](int j) {
+    const Tap& tap = ty[j];
+    std::vector<double> rows(std::size_t(tap.count) * next.width * channels);
+    for (int k = 0; k < tap.count; ++k) {
+      const float* src = level.texels.data() + std::size_t(tap.first + k) * level.width * channels;
+      double* row = rows.data() + std::size_t(k) * next.width * channels;
+      for (int i = 0; i < next.width; ++i)
+        for (int c = 0; c < channels; ++c) {
+          double sum = 0;
+          for (int m = 0; m < tx[i].count; ++m) sum += tx[i].weight[m] * src[(tx[i].first + m) * channels + c];
+          row[i * channels + c] = sum;
+        }
+    }
     for (int i = 0; i < next.width; ++i) {
       for (int c = 0; c < channels; ++c) {
         double sum = 0;
-        for (int k = 0; k < ty[j].count; ++k) {
-          sum += ty[j].weight[k] * rows[((std::size_t(ty[j].first) + k) * next.width + i) * channels + c];
-        }
+        for (int k = 0; k < tap.count; ++k) sum += tap.weight[k] * rows[(std::size_t(k) * next.width + i) * channels + c];
         next.texels[(std::size_t(j) * next.width + i) * channels + c] = static_cast<float>(sum);
       }
     }
