@@ -93,9 +93,13 @@ void ShadowRays::batch(const shading::ShadowBatch& b, std::uint32_t sample, std:
       stream.push_back(ray);
     }
     if (stream.empty()) continue;
+    // Incoherent (rtcInitIntersectContext's default), although a batch's
+    // rays often are coherent: Debian 12's Embree 3.13.5 can loop forever in
+    // rtcOccluded1M with the COHERENT flag (bench/scenes/ray-mirror-glass.json
+    // hung in about half of its runs, AVX-512, rays and geometry finite;
+    // docs/design.md "Embree"). The flag bought 5-10 % on ray-bunny-shadows.
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcOccluded1M(scene_.handle(), &context, stream.data(), static_cast<unsigned>(stream.size()), sizeof(RTCRay));
     for (const RTCRay& ray : stream) visible[ray.id] = ray.tfar < 0 ? 0.0f : 1.0f;
     rays += stream.size();
