@@ -140,21 +140,28 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
   return {lit * glm::vec3(base), base.w};
 }
 
-glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy) {
-  if (!frame.shadows || e.shading != ShadingMode::phong) return textured_entry_color(frame, e, dx, dy);
+float add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
+                         TexturedBatch& batch) {
   const glm::vec3 b = barycentrics(e, dx, dy);
   const MaterialFrame& m = frame.materials[e.material];
   const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, e.vertex, b));
   const TexturedPoint t =
       textured_point(frame, m, e.vertex, b, barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1), n, e.back_face);
+  batch.add(t, m.model, interpolate(frame.world_position, e.vertex, b), geometric_normal(frame, e),
+            static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx),
+            static_cast<std::uint16_t>(dy * kTileSize + dx));
+  return t.alpha;
+}
+
+glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy) {
+  if (!frame.shadows || e.shading != ShadingMode::phong) return textured_entry_color(frame, e, dx, dy);
   // A batch of one: blend pixels are few, and each is shaded once per
   // covering blend triangle; per thread, so no allocation per pixel.
   thread_local TexturedBatch one;
   one.count = 0;
-  one.add(t, m.model, interpolate(frame.world_position, e.vertex, b), geometric_normal(frame, e),
-          static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx), 0);
+  const float alpha = add_textured_pixel(frame, e, rect, dx, dy, one);
   light_textured_batch(frame, one);
-  return {one.r[0], one.g[0], one.b[0], t.alpha};
+  return {one.r[0], one.g[0], one.b[0], alpha};
 }
 
 }  // namespace valgus::raster

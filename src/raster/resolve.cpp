@@ -262,13 +262,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       if (textured) {
         const int dx = x - rect.x0, dy = y - rect.y0;
         if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, rect, out);
-        const glm::vec3 b = barycentrics(entry, dx, dy);
-        const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, entry.vertex, b));
-        const MaterialFrame& m = frame.materials[entry.material];
-        buf.textured.add(textured_point(frame, m, entry.vertex, b, barycentrics(entry, dx + 1, dy),
-                                        barycentrics(entry, dx, dy + 1), n, entry.back_face),
-                         m.model, interpolate(frame.world_position, entry.vertex, b), geometric_normal(frame, entry),
-                         static_cast<std::uint32_t>(y * frame.width + x), static_cast<std::uint16_t>(dy * kTileSize + dx));
+        add_textured_pixel(frame, entry, rect, dx, dy, buf.textured);
         continue;
       }
       // This pixel and the next ones of the row that the same entry won.
