@@ -140,17 +140,16 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
   return {lit * glm::vec3(base), base.w};
 }
 
-float add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
-                         TexturedBatch& batch) {
+void add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
+                        TexturedBatch& batch) {
   const glm::vec3 b = barycentrics(e, dx, dy);
   const MaterialFrame& m = frame.materials[e.material];
-  const glm::vec3 n = glm::normalize(interpolate(frame.world_normal, e.vertex, b));
-  const TexturedPoint t =
-      textured_point(frame, m, e.vertex, b, barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1), n, e.back_face);
-  batch.add(t, m.model, interpolate(frame.world_position, e.vertex, b), geometric_normal(frame, e),
+  batch.add(e.material,
+            texture_inputs(frame, m, e.vertex, b, barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1)),
+            glm::normalize(interpolate(frame.world_normal, e.vertex, b)), e.back_face,
+            interpolate(frame.world_position, e.vertex, b), geometric_normal(frame, e),
             static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx),
             static_cast<std::uint16_t>(dy * kTileSize + dx));
-  return t.alpha;
 }
 
 glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy) {
@@ -159,9 +158,9 @@ glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRe
   // covering blend triangle; per thread, so no allocation per pixel.
   thread_local TexturedBatch one;
   one.count = 0;
-  const float alpha = add_textured_pixel(frame, e, rect, dx, dy, one);
+  add_textured_pixel(frame, e, rect, dx, dy, one);
   light_textured_batch(frame, one);
-  return {one.r[0], one.g[0], one.b[0], alpha};
+  return {one.r[0], one.g[0], one.b[0], one.alpha[0]};
 }
 
 }  // namespace valgus::raster

@@ -40,9 +40,9 @@ void masked_samples(const Frame& frame, const RasterCorners& t, TileEntry entry,
 glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, int dy);
 
 // Adds pixel (dx, dy) of the tile `rect`, a textured Phong pixel of entry
-// e, to `batch` with its maps read (textured_shadows.h); returns its alpha.
-float add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
-                         TexturedBatch& batch);
+// e, to `batch`, whose maps are read when it is lit (textured_shadows.h).
+void add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
+                        TexturedBatch& batch);
 
 // textured_entry_color for a blend pixel of the tile `rect`, shadowed as
 // opaque pixels are when the frame has shadows (its Phong pixels through the shadowed

@@ -33,11 +33,17 @@ shading::TextureInputs inputs(const Frame& frame, const Material& m, const std::
   return in;
 }
 
+}  // namespace
+
 shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFrame& m) {
   return {&m.terms, m.ambient_term, m.material, frame.textures};
 }
 
-}  // namespace
+shading::TextureInputs texture_inputs(const Frame& frame, const MaterialFrame& material,
+                                      const std::uint32_t (&vertex)[3], const glm::vec3& b, const glm::vec3& b_dx,
+                                      const glm::vec3& b_dy) {
+  return inputs(frame, *material.material, vertex, b, b_dx, b_dy, true);
+}
 
 glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                            const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy) {
@@ -48,8 +54,8 @@ glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, co
 TexturedPoint textured_point(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                              const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& n_front,
                              bool back_face) {
-  return shading::textured_point(textured_material(frame, material),
-                                 inputs(frame, *material.material, vertex, b, b_dx, b_dy, true), n_front, back_face);
+  return shading::textured_point(textured_material(frame, material), texture_inputs(frame, material, vertex, b, b_dx, b_dy),
+                                 n_front, back_face);
 }
 
 glm::vec4 shade_textured_pixel(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],

@@ -14,6 +14,15 @@ namespace valgus::raster {
 
 using shading::TexturedPoint;
 
+// The material's view for shading::textured_point(s).
+shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFrame& m);
+
+// What the pixel's maps are read with (textured_point's inputs): its UVs and
+// their differences to the next pixel centres, COLOR_0 and the tangent.
+shading::TextureInputs texture_inputs(const Frame& frame, const MaterialFrame& material,
+                                      const std::uint32_t (&vertex)[3], const glm::vec3& b, const glm::vec3& b_dx,
+                                      const glm::vec3& b_dy);
+
 // b: barycentrics of the pixel centre in the original triangle; b_dx, b_dy:
 // those of the next pixel centres along +x and +y (the same planes, one
 // pixel on), whose differences give d(uv)/dx and d(uv)/dy. n: the

@@ -3,8 +3,38 @@
 #include <vector>
 
 namespace valgus::raster {
+namespace {
+
+// Each run of points of one material through shading::textured_points.
+void read_maps(const Frame& frame, TexturedBatch& t) {
+  thread_local std::vector<TexturedPoint> points(kTexturedBatch);
+  for (int first = 0; first < t.count;) {
+    int end = first + 1;
+    while (end < t.count && t.material[end] == t.material[first]) ++end;
+    const MaterialFrame& m = frame.materials[t.material[first]];
+    shading::textured_points(textured_material(frame, m),
+                             {t.inputs + first, t.n_front + first, t.back_face + first, end - first}, points.data());
+    for (int i = first; i < end; ++i) {
+      const TexturedPoint& p = points[static_cast<std::size_t>(i - first)];
+      t.nx[i] = p.n.x, t.ny[i] = p.n.y, t.nz[i] = p.n.z;
+      t.alpha[i] = p.alpha;
+      t.model[i] = m.model;
+      if (m.model == ReflectionModel::gltf_pbr) {
+        t.gltf.set(i, p.terms);
+      } else {
+        t.terms[i] = p.terms;
+        ++t.others;
+      }
+    }
+    first = end;
+  }
+}
+
+}  // namespace
 
 void light_textured_batch(const Frame& frame, TexturedBatch& t) {
+  t.others = 0;
+  read_maps(frame, t);
   // Grows once per thread to the batch times the light count, then reused.
   thread_local std::vector<float> visible;
   const std::size_t stride = shading::round_up_to_batch(static_cast<std::size_t>(t.count));

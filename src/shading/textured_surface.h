@@ -65,6 +65,19 @@ glm::vec4 textured_base_color(const TexturedMaterial& m, const TextureInputs& in
 TexturedPoint textured_point(const TexturedMaterial& m, const TextureInputs& in, const glm::vec3& n_front,
                              bool back_face);
 
+// Many points of one material, as textured_point gives each (the same
+// values), with the maps that texture/sample_lanes.h reads (8-bit texels,
+// power-of-two sizes) sampled 8 or 16 points at a time, each group of maps
+// that shares a footprint together: the rasterizer's batches of textured
+// pixels.
+struct TexturedInputs {
+  const TextureInputs* in;
+  const glm::vec3* n_front;
+  const bool* back_face;
+  int count;
+};
+void textured_points(const TexturedMaterial& m, const TexturedInputs& points, TexturedPoint* out);
+
 // Whether a material has texture maps or an alpha mode, read per point
 // (by both renderers; an untextured material keeps their fast paths).
 inline bool reads_maps(const Material& m) {

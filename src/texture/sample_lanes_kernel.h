@@ -1,0 +1,255 @@
+// The lanes sampler (sample_lanes.h), written once with Highway and compiled
+// once per instruction set by the sample_lanes_*.cpp files (with
+// -ffp-contract=off: each product and sum rounded on its own, as the scalar
+// sampler rounds them); VALGUS_SAMPLE_LANES_ENTRY names this copy's entry
+// point. No include guard: each including file compiles it for its own target.
+#include <hwy/highway.h>
+
+#include "texture/sample_lanes.h"
+#include "texture/texel_codes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+HWY_BEFORE_NAMESPACE();
+namespace valgus::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using D = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<D>;
+using DU = hn::RebindToUnsigned<D>;
+using V = hn::Vec<D>;
+using VI = hn::Vec<DI>;
+using VU = hn::Vec<DU>;
+using M = hn::Mask<D>;
+using MI = hn::Mask<DI>;
+
+constexpr int kMaxLanes = 16;
+constexpr int kMaxMaps = 8;
+
+// glm::mix(a, b, t) = a (1 - t) + b t, the scalar filter's blend.
+HWY_INLINE V Mix(V a, V b, V t) {
+  const D d;
+  return hn::Add(hn::Mul(a, hn::Sub(hn::Set(d, 1.0f), t)), hn::Mul(b, t));
+}
+
+// std::max(a, b) = a < b ? b : a, NaN included (hn::Max leaves NaN open).
+HWY_INLINE V StdMax(V a, V b) { return hn::IfThenElse(hn::Lt(a, b), b, a); }
+
+// sqrt(x x + y y): glm::length of a vec2 (sqrt of dot, dot = x x + y y).
+HWY_INLINE V Length(V x, V y) { return hn::Sqrt(hn::Add(hn::Mul(x, x), hn::Mul(y, y))); }
+
+// wrap_texel for a power-of-two size: repeat is i mod size as a mask, and
+// mirrored repeat's i mod 2 size too (two's complement, also for i < 0).
+HWY_INLINE VI Wrap(VI i, int size, TextureWrap mode) {
+  const DI di;
+  switch (mode) {
+    case TextureWrap::clamp_to_edge: return hn::Min(hn::Max(i, hn::Zero(di)), hn::Set(di, size - 1));
+    case TextureWrap::mirrored_repeat: {
+      const VI a = hn::Sub(hn::And(i, hn::Set(di, 2 * size - 1)), hn::Set(di, size));
+      const VI mirror = hn::IfThenElse(hn::Lt(a, hn::Zero(di)), hn::Sub(hn::Set(di, -1), a), a);
+      return hn::Sub(hn::Set(di, size - 1), mirror);
+    }
+    case TextureWrap::repeat: break;
+  }
+  return hn::And(i, hn::Set(di, size - 1));
+}
+
+// Channel c of four packed codes, decoded by a 256-entry table.
+HWY_INLINE V Decode(VU word, int c, const float* table) {
+  const DI di;
+  const DU du;
+  const VU code = hn::And(hn::ShiftRightSame(word, 8 * c), hn::Set(du, 0xffu));
+  return hn::GatherIndex(D(), table, hn::BitCast(di, code));
+}
+
+// texel_footprint's choice of levels for a vector of lambdas: level[0],
+// level[1] (= level[0] where one level is read), the weight of level[1],
+// whether each lane reads two levels, and whether it filters bilinearly.
+struct Levels {
+  VI level[2];
+  V weight;
+  M two;
+  M bilinear;
+};
+
+HWY_INLINE Levels ChooseLevels(const Texture& texture, V lambda) {
+  const D d;
+  const DI di;
+  const Sampler& s = texture.sampler;
+  const bool nearest_mipmaps = s.min == MinFilter::nearest_mipmap_nearest || s.min == MinFilter::nearest_mipmap_linear;
+  const float c = s.mag == MagFilter::linear && nearest_mipmaps ? 0.5f : 0.0f;
+  // NaN lambda (degenerate derivatives) magnifies, like lambda = -infinity.
+  const M magnify = hn::Not(hn::Gt(lambda, hn::Set(d, c)));
+  const int q = static_cast<int>(texture.levels.size()) - 1;
+  Levels l;
+  l.level[0] = hn::Zero(di);
+  l.weight = hn::Zero(d);
+  l.two = hn::FirstN(d, 0);
+  bool min_bilinear = false;
+  switch (s.min) {
+    case MinFilter::nearest: break;
+    case MinFilter::linear: min_bilinear = true; break;
+    case MinFilter::nearest_mipmap_nearest:
+    case MinFilter::linear_mipmap_nearest: {
+      // d = ceil(lambda + 1/2) - 1, 0 up to lambda = 1/2, q above q + 1/2:
+      // clamping lambda to [1/2, q + 1/2] first gives those ends.
+      const V clamped = hn::Min(hn::Max(lambda, hn::Set(d, 0.5f)), hn::Set(d, float(q) + 0.5f));
+      l.level[0] = hn::Sub(hn::ConvertTo(di, hn::Ceil(hn::Add(clamped, hn::Set(d, 0.5f)))), hn::Set(di, 1));
+      min_bilinear = s.min == MinFilter::linear_mipmap_nearest;
+      break;
+    }
+    case MinFilter::nearest_mipmap_linear:
+    case MinFilter::linear_mipmap_linear: {
+      // Levels floor(lambda) and the next below lambda = q; level q alone above.
+      l.two = hn::AndNot(magnify, hn::Lt(lambda, hn::Set(d, float(q))));
+      const MI two = hn::RebindMask(di, l.two);
+      const VI d1 = hn::ConvertTo(di, hn::Floor(hn::IfThenElseZero(l.two, lambda)));
+      l.level[0] = hn::IfThenElse(two, d1, hn::Set(di, q));
+      l.weight = hn::IfThenElseZero(l.two, hn::Sub(lambda, hn::ConvertTo(d, d1)));
+      min_bilinear = s.min == MinFilter::linear_mipmap_linear;
+      break;
+    }
+  }
+  l.level[0] = hn::IfThenZeroElse(hn::RebindMask(di, magnify), l.level[0]);
+  l.level[1] = hn::IfThenElse(hn::RebindMask(di, l.two), hn::Add(l.level[0], hn::Set(di, 1)), l.level[0]);
+  const M mag_bilinear = s.mag == MagFilter::linear ? hn::FirstN(d, kMaxLanes) : hn::FirstN(d, 0);
+  const M min_mask = min_bilinear ? hn::FirstN(d, kMaxLanes) : hn::FirstN(d, 0);
+  l.bilinear = hn::Or(hn::And(magnify, mag_bilinear), hn::AndNot(magnify, min_mask));
+  return l;
+}
+
+// Per point of the vector, the filtered value of `level` for the lanes
+// `in` (the others keep what res holds): the taps of linear_taps /
+// nearest_taps, then filter(), for every map. s, t: the transformed uv.
+HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in, M bilinear, V s, V t,
+                            float (*res)[4][kMaxLanes]) {
+  const D d;
+  const DI di;
+  const DU du;
+  const TextureLevel& l = maps[0].texture->levels[static_cast<std::size_t>(level)];
+  const Sampler& sampler = maps[0].texture->sampler;
+  // texel_coordinate: s * size (exact for a power of two), 1/2 where s is
+  // not finite. The bilinear taps surround u - 1/2, which floats cannot hold
+  // exactly (the scalar path subtracts in double): the left tap is i =
+  // floor(u) - 1 where u < floor(u) + 1/2, else floor(u) (both sides exact),
+  // and its weight u - (i + 1/2) one rounding of the exact value, as the
+  // scalar path's conversion of its exact double difference.
+  const V half = hn::Set(d, 0.5f);
+  const V u = hn::IfThenElse(hn::IsFinite(s), hn::Mul(s, hn::Set(d, float(l.width))), half);
+  const V v = hn::IfThenElse(hn::IsFinite(t), hn::Mul(t, hn::Set(d, float(l.height))), half);
+  const V one_f = hn::Set(d, 1.0f);
+  const auto left_tap = [&](V x) {
+    const V f = hn::Floor(x);
+    return hn::IfThenElse(hn::And(bilinear, hn::Lt(x, hn::Add(f, half))), hn::Sub(f, one_f), f);
+  };
+  const V fu = left_tap(u), fv = left_tap(v);
+  const V alpha = hn::IfThenElseZero(bilinear, hn::Sub(u, hn::Add(fu, half)));
+  const V beta = hn::IfThenElseZero(bilinear, hn::Sub(v, hn::Add(fv, half)));
+  const VI one = hn::Set(di, 1);
+  const VI i = hn::ConvertTo(di, fu), j = hn::ConvertTo(di, fv);
+  const VI step = hn::IfThenElseZero(hn::RebindMask(di, bilinear), one);
+  const VI i0 = Wrap(i, l.width, sampler.wrap_s), i1 = Wrap(hn::Add(i, step), l.width, sampler.wrap_s);
+  int shift = 0;
+  while ((1 << shift) < l.width) ++shift;
+  const VI row0 = hn::ShiftLeftSame(Wrap(j, l.height, sampler.wrap_t), shift);
+  const VI row1 = hn::ShiftLeftSame(Wrap(hn::Add(j, step), l.height, sampler.wrap_t), shift);
+  const VI k00 = hn::Add(row0, i0), k10 = hn::Add(row0, i1), k01 = hn::Add(row1, i0), k11 = hn::Add(row1, i1);
+  const TexelCodeTables& tables = texel_code_tables();
+  for (int m = 0; m < map_count; ++m) {
+    const Texture& texture = *maps[m].texture;
+    const std::uint32_t* codes = texture.levels[static_cast<std::size_t>(level)].rgba8.data();
+    const VU w00 = hn::GatherIndex(du, codes, k00), w10 = hn::GatherIndex(du, codes, k10);
+    const VU w01 = hn::GatherIndex(du, codes, k01), w11 = hn::GatherIndex(du, codes, k11);
+    const float* rgb = texture.encoding == TextureEncoding::srgb ? tables.srgb : tables.linear;
+    for (int c = 0; c < 4; ++c) {
+      if (!(maps[m].channels & (1u << c))) continue;
+      const float* table = c == 3 ? tables.linear : rgb;
+      const V top = Mix(Decode(w00, c, table), Decode(w10, c, table), alpha);
+      const V bottom = Mix(Decode(w01, c, table), Decode(w11, c, table), alpha);
+      hn::BlendedStore(Mix(top, bottom, beta), in, d, res[m][c]);
+    }
+  }
+}
+
+// Points [first, first + lanes) of `in`: false when their texel coordinates
+// reach 2^22, where the caller samples them by the scalar path.
+HWY_INLINE bool SampleVector(const LanesMap* maps, int map_count, const TextureTransform& transform,
+                             const UVLanes& in, int first) {
+  const D d;
+  const DI di;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const M valid = hn::FirstN(d, static_cast<std::size_t>(in.count - first));
+  const auto load = [&](const float* p) { return hn::IfThenElseZero(valid, hn::LoadU(d, p + first)); };
+  V s = load(in.u), t = load(in.v), sx = load(in.du_dx), tx = load(in.dv_dx), sy = load(in.du_dy), ty = load(in.dv_dy);
+  // KHR_texture_transform (transform_texture_derivative, then the offset).
+  const V scale_s = hn::Set(d, transform.scale.x), scale_t = hn::Set(d, transform.scale.y);
+  const auto linear_part = [&](V& a, V& b) {
+    a = hn::Mul(scale_s, a);
+    b = hn::Mul(scale_t, b);
+    if (transform.rotation == 0) return;
+    const V c = hn::Set(d, std::cos(transform.rotation)), r = hn::Set(d, std::sin(transform.rotation));
+    const V ra = hn::Add(hn::Mul(c, a), hn::Mul(r, b));
+    b = hn::Add(hn::Mul(hn::Neg(r), a), hn::Mul(c, b));
+    a = ra;
+  };
+  linear_part(s, t);
+  linear_part(sx, tx);
+  linear_part(sy, ty);
+  s = hn::Add(hn::Set(d, transform.offset.x), s);
+  t = hn::Add(hn::Set(d, transform.offset.y), t);
+  const Texture& texture = *maps[0].texture;
+  const V width = hn::Set(d, float(texture.width)), height = hn::Set(d, float(texture.height));
+  const V limit = hn::Set(d, 0x1p22f);
+  const M far = hn::Or(hn::And(hn::IsFinite(s), hn::Ge(hn::Abs(hn::Mul(s, width)), limit)),
+                       hn::And(hn::IsFinite(t), hn::Ge(hn::Abs(hn::Mul(t, height)), limit)));
+  if (!hn::AllFalse(d, far)) return false;
+  // texture_lod: rho = max(|duv_dx size|, |duv_dy size|), lambda = log2(rho)
+  // by the scalar std::log2, so that levels and weights are the same.
+  alignas(64) float lambda[kMaxLanes];
+  hn::Store(StdMax(Length(hn::Mul(sx, width), hn::Mul(tx, height)), Length(hn::Mul(sy, width), hn::Mul(ty, height))), d,
+            lambda);
+  for (int k = 0; k < n; ++k) lambda[k] = std::log2(lambda[k]);
+  const Levels levels = ChooseLevels(texture, hn::Load(d, lambda));
+  const bool two = !hn::AllFalse(d, hn::And(levels.two, valid));
+  alignas(64) float res[2][kMaxMaps][4][kMaxLanes];
+  for (int k = 0; k < (two ? 2 : 1); ++k) {
+    alignas(64) std::int32_t level[kMaxLanes];
+    hn::Store(levels.level[k], di, level);
+    // The lanes' levels one at a time (neighbouring points mostly share them).
+    MI todo = hn::RebindMask(di, k == 0 ? valid : hn::And(valid, levels.two));
+    while (!hn::AllFalse(di, todo)) {
+      const int l = level[hn::FindFirstTrue(di, todo)];
+      const MI at = hn::And(todo, hn::Eq(levels.level[k], hn::Set(di, l)));
+      todo = hn::AndNot(at, todo);
+      FilterLevel(maps, map_count, l, hn::RebindMask(d, at), levels.bilinear, s, t, res[k]);
+    }
+  }
+  // sample_levels: the second level blended in where two are read.
+  for (int m = 0; m < map_count; ++m)
+    for (int c = 0; c < 4; ++c) {
+      if (!(maps[m].channels & (1u << c))) continue;
+      V value = hn::Load(d, res[0][m][c]);
+      if (two) value = hn::IfThenElse(levels.two, Mix(value, hn::Load(d, res[1][m][c]), levels.weight), value);
+      hn::StoreU(value, d, maps[m].out[c] + first);
+    }
+  return true;
+}
+
+void Sample(const LanesMap* maps, int map_count, const TextureTransform& transform, const UVLanes& in) {
+  const int n = static_cast<int>(hn::Lanes(D()));
+  for (int first = 0; first < in.count; first += n)
+    if (!SampleVector(maps, map_count, transform, in, first))
+      detail::sample_points(maps, map_count, transform, in, first, std::min(first + n, in.count));
+}
+
+}  // namespace valgus::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+namespace valgus {
+void VALGUS_SAMPLE_LANES_ENTRY(const LanesMap* maps, int map_count, const TextureTransform& transform,
+                               const UVLanes& in) {
+  HWY_NAMESPACE::Sample(maps, map_count, transform, in);
+}
+}  // namespace valgus
