@@ -147,7 +147,8 @@ void add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& 
   batch.add(e.material,
             texture_inputs(frame, m, e.vertex, b, barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1)),
             glm::normalize(interpolate(frame.world_normal, e.vertex, b)), e.back_face,
-            interpolate(frame.world_position, e.vertex, b), geometric_normal(frame, e),
+            interpolate(frame.world_position, e.vertex, b),
+            frame.shadows ? geometric_normal(frame, e) : glm::vec3(0),  // read by shadow rays only
             static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx),
             static_cast<std::uint16_t>(dy * kTileSize + dx));
 }

@@ -5,27 +5,22 @@
 namespace valgus::raster {
 namespace {
 
-// Each run of points of one material through shading::textured_points.
+// Each run of points of one material through shading::textured_points,
+// straight into the batch's arrays.
 void read_maps(const Frame& frame, TexturedBatch& t) {
-  thread_local std::vector<TexturedPoint> points(kTexturedBatch);
   for (int first = 0; first < t.count;) {
     int end = first + 1;
     while (end < t.count && t.material[end] == t.material[first]) ++end;
     const MaterialFrame& m = frame.materials[t.material[first]];
+    shading::GltfPointArrays<kTexturedBatch>& g = t.gltf;
     shading::textured_points(textured_material(frame, m),
-                             {t.inputs + first, t.n_front + first, t.back_face + first, end - first}, points.data());
-    for (int i = first; i < end; ++i) {
-      const TexturedPoint& p = points[static_cast<std::size_t>(i - first)];
-      t.nx[i] = p.n.x, t.ny[i] = p.n.y, t.nz[i] = p.n.z;
-      t.alpha[i] = p.alpha;
-      t.model[i] = m.model;
-      if (m.model == ReflectionModel::gltf_pbr) {
-        t.gltf.set(i, p.terms);
-      } else {
-        t.terms[i] = p.terms;
-        ++t.others;
-      }
-    }
+                             {t.inputs + first, t.n_front + first, t.back_face + first, end - first},
+                             {t.nx + first, t.ny + first, t.nz + first, t.alpha + first,
+                              {g.base_r + first, g.base_g + first, g.base_b + first, g.metallic + first,
+                               g.alpha + first, g.constant_r + first, g.constant_g + first, g.constant_b + first},
+                              t.terms + first});
+    for (int i = first; i < end; ++i) t.model[i] = m.model;
+    if (m.model != ReflectionModel::gltf_pbr) t.others += end - first;
     first = end;
   }
 }

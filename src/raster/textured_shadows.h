@@ -28,7 +28,7 @@ struct TexturedBatch : shading::PointArrays<kTexturedBatch>, ShadowInputs<kTextu
   glm::vec3 n_front[kTexturedBatch];
   bool back_face[kTexturedBatch];
   std::uint32_t material[kTexturedBatch];  // Frame::materials index
-  float alpha[kTexturedBatch];             // set when lit
+  alignas(64) float alpha[shading::PointArrays<kTexturedBatch>::kCapacity];  // set when lit
   int count = 0;
   int others = 0;  // points not gltf-pbr (lit by the scalar path)
 

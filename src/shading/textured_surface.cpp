@@ -1,5 +1,6 @@
 #include "shading/textured_surface.h"
 
+#include "shading/textured_lanes.h"
 #include "texture/sample_lanes.h"
 
 namespace valgus::shading {
@@ -149,6 +150,17 @@ class LanesMaps {
     }
   }
 
+  // Whether every map of the material was sampled in lanes.
+  bool all_in_lanes(const Material& m) const {
+    for (std::size_t k = 0; k < kTextureSlots; ++k)
+      if (m.textures.slots[k].present() && !lanes_[k]) return false;
+    return true;
+  }
+  // The channel arrays of a slot's map, nullptr if the material has none.
+  const float* const* values(const Material& m, TextureSlot slot) const {
+    return m.textures[slot].present() ? value_[static_cast<std::size_t>(slot)] : nullptr;
+  }
+
   // Point i's maps: read(slot) as MapReader's, from the arrays where sampled.
   class Reader {
    public:
@@ -197,11 +209,69 @@ TexturedPoint textured_point(const TexturedMaterial& tm, const TextureInputs& in
   return point(tm, in, n_front, back_face, read);
 }
 
-void textured_points(const TexturedMaterial& tm, const TexturedInputs& points, TexturedPoint* out) {
-  const LanesMaps maps(*tm.material, *tm.textures, points.in, points.count);
+namespace {
+
+// gltf_textured_lanes over the points, their per-point inputs laid out as
+// arrays first.
+void combine_in_lanes(const TexturedMaterial& tm, const TexturedInputs& points, const LanesMaps& maps,
+                      const TexturedPointsOut& out) {
+  const Material& m = *tm.material;
+  const std::size_t stride = round_up_lanes(static_cast<std::size_t>(points.count));
+  thread_local std::vector<float> scratch;  // grows once per thread, then reused
+  if (scratch.size() < 12 * stride) scratch.resize(12 * stride);
+  float* a[12];
+  for (std::size_t k = 0; k < 12; ++k) a[k] = scratch.data() + k * stride;
   for (int i = 0; i < points.count; ++i) {
-    LanesMaps::Reader read(maps, *tm.material, *tm.textures, points.in[i], i);
-    out[i] = point(tm, points.in[i], points.n_front[i], points.back_face[i], read);
+    const TextureInputs& in = points.in[i];
+    const glm::vec3& n = points.n_front[i];
+    a[0][i] = n.x, a[1][i] = n.y, a[2][i] = n.z;
+    a[3][i] = in.tangent.x, a[4][i] = in.tangent.y, a[5][i] = in.tangent.z, a[6][i] = in.tangent.w;
+    a[7][i] = in.vertex_color.x, a[8][i] = in.vertex_color.y, a[9][i] = in.vertex_color.z, a[10][i] = in.vertex_color.w;
+    a[11][i] = points.back_face[i] ? -1.0f : 1.0f;
+  }
+  GltfTexturedLanes p;
+  p.count = points.count;
+  p.n[0] = a[0], p.n[1] = a[1], p.n[2] = a[2];
+  for (int k = 0; k < 4; ++k) p.tangent[k] = a[3 + k], p.color[k] = a[7 + k];
+  p.flip = a[11];
+  const TextureSlot slots[5] = {TextureSlot::base_color, TextureSlot::metallic_roughness, TextureSlot::normal,
+                                TextureSlot::occlusion, TextureSlot::emissive};
+  for (int k = 0; k < 5; ++k) p.map[k] = maps.values(m, slots[k]);
+  const MicrofacetTerms& f = tm.terms->microfacet;
+  p.base_color_factor = f.base_color, p.ambient_term = tm.ambient_term, p.emission = m.emission;
+  p.alpha_factor = m.alpha, p.roughness = m.roughness, p.metallic = m.metallic;
+  p.alpha_constant = f.alpha, p.metallic_constant = f.metallic;
+  p.occlusion_strength = m.textures[TextureSlot::occlusion].scale;
+  p.normal_scale = m.textures[TextureSlot::normal].scale;
+  p.out_n[0] = out.nx, p.out_n[1] = out.ny, p.out_n[2] = out.nz;
+  p.coverage = out.alpha;
+  for (int k = 0; k < 8; ++k) p.gltf[k] = out.gltf[k];
+  gltf_textured_lanes(p);
+}
+
+}  // namespace
+
+void textured_points(const TexturedMaterial& tm, const TexturedInputs& points, const TexturedPointsOut& out) {
+  const Material& m = *tm.material;
+  const LanesMaps maps(m, *tm.textures, points.in, points.count);
+  const bool gltf = m.model == ReflectionModel::gltf_pbr;
+  // MTL's specular map is not among the gltf-pbr kernel's inputs.
+  if (gltf && maps.all_in_lanes(m) && !m.textures[TextureSlot::specular].present()) {
+    combine_in_lanes(tm, points, maps, out);
+    return;
+  }
+  for (int i = 0; i < points.count; ++i) {
+    LanesMaps::Reader read(maps, m, *tm.textures, points.in[i], i);
+    const TexturedPoint t = point(tm, points.in[i], points.n_front[i], points.back_face[i], read);
+    out.nx[i] = t.n.x, out.ny[i] = t.n.y, out.nz[i] = t.n.z, out.alpha[i] = t.alpha;
+    if (!gltf) {
+      out.terms[i] = t.terms;
+      continue;
+    }
+    const MicrofacetTerms& f = t.terms.microfacet;
+    const float values[8] = {f.base_color.x, f.base_color.y, f.base_color.z, f.metallic, f.alpha,
+                             t.terms.base.x, t.terms.base.y, t.terms.base.z};
+    for (int k = 0; k < 8; ++k) out.gltf[k][i] = values[k];
   }
 }
 

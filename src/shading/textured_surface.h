@@ -68,15 +68,25 @@ TexturedPoint textured_point(const TexturedMaterial& m, const TextureInputs& in,
 // Many points of one material, as textured_point gives each (the same
 // values), with the maps that texture/sample_lanes.h reads (8-bit texels,
 // power-of-two sizes) sampled 8 or 16 points at a time, each group of maps
-// that shares a footprint together: the rasterizer's batches of textured
-// pixels.
+// that shares a footprint together, and, for gltf-pbr materials whose maps
+// are all read so, the combination in lanes too (textured_lanes.h): the
+// rasterizer's batches of textured pixels.
 struct TexturedInputs {
   const TextureInputs* in;
   const glm::vec3* n_front;
   const bool* back_face;
   int count;
 };
-void textured_points(const TexturedMaterial& m, const TexturedInputs& points, TexturedPoint* out);
+// Where point i's results go: its normal and alpha; for gltf-pbr
+// materials GltfPointMaterial's fields (gltf[0..7]: base r, g, b,
+// metallic, alpha = roughness^2, constant r, g, b); for other models its
+// whole terms. Arrays writable up to round_up_lanes(count) (sample_lanes.h).
+struct TexturedPointsOut {
+  float *nx, *ny, *nz, *alpha;
+  float* gltf[8];
+  SurfaceTerms* terms;
+};
+void textured_points(const TexturedMaterial& m, const TexturedInputs& points, const TexturedPointsOut& out);
 
 // Whether a material has texture maps or an alpha mode, read per point
 // (by both renderers; an untextured material keeps their fast paths).

@@ -56,12 +56,17 @@ HWY_INLINE VI Wrap(VI i, int size, TextureWrap mode) {
   return hn::And(i, hn::Set(di, size - 1));
 }
 
-// Channel c of four packed codes, decoded by a 256-entry table.
-HWY_INLINE V Decode(VU word, int c, const float* table) {
+// Channel c of four packed codes: sRGB by the 256-entry table (a gather),
+// linear as code / 255 in float, which is the linear table's value
+// float(code / 255.0) for every code (one correctly rounded division of
+// the same quotient; SampleLanes tests all 256) and costs no loads.
+HWY_INLINE V Decode(VU word, int c, const float* srgb) {
+  const D d;
   const DI di;
   const DU du;
-  const VU code = hn::And(hn::ShiftRightSame(word, 8 * c), hn::Set(du, 0xffu));
-  return hn::GatherIndex(D(), table, hn::BitCast(di, code));
+  const VI code = hn::BitCast(di, hn::And(hn::ShiftRightSame(word, 8 * c), hn::Set(du, 0xffu)));
+  if (srgb) return hn::GatherIndex(d, srgb, code);
+  return hn::Div(hn::ConvertTo(d, code), hn::Set(d, 255.0f));
 }
 
 // texel_footprint's choice of levels for a vector of lambdas: level[0],
@@ -156,16 +161,26 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
   const VI row0 = hn::ShiftLeftSame(Wrap(j, l.height, sampler.wrap_t), shift);
   const VI row1 = hn::ShiftLeftSame(Wrap(hn::Add(j, step), l.height, sampler.wrap_t), shift);
   const VI k00 = hn::Add(row0, i0), k10 = hn::Add(row0, i1), k01 = hn::Add(row1, i0), k11 = hn::Add(row1, i1);
+  // Every map's texel words first, then their decoding: the gathers of all
+  // maps are then in flight together (they wait for memory; the decoding
+  // after them for nothing).
+  alignas(64) std::uint32_t words[kMaxMaps][4][kMaxLanes];
+  for (int m = 0; m < map_count; ++m) {
+    const std::uint32_t* codes = maps[m].texture->levels[static_cast<std::size_t>(level)].rgba8.data();
+    hn::Store(hn::GatherIndex(du, codes, k00), du, words[m][0]);
+    hn::Store(hn::GatherIndex(du, codes, k10), du, words[m][1]);
+    hn::Store(hn::GatherIndex(du, codes, k01), du, words[m][2]);
+    hn::Store(hn::GatherIndex(du, codes, k11), du, words[m][3]);
+  }
   const TexelCodeTables& tables = texel_code_tables();
   for (int m = 0; m < map_count; ++m) {
     const Texture& texture = *maps[m].texture;
-    const std::uint32_t* codes = texture.levels[static_cast<std::size_t>(level)].rgba8.data();
-    const VU w00 = hn::GatherIndex(du, codes, k00), w10 = hn::GatherIndex(du, codes, k10);
-    const VU w01 = hn::GatherIndex(du, codes, k01), w11 = hn::GatherIndex(du, codes, k11);
-    const float* rgb = texture.encoding == TextureEncoding::srgb ? tables.srgb : tables.linear;
+    const VU w00 = hn::Load(du, words[m][0]), w10 = hn::Load(du, words[m][1]);
+    const VU w01 = hn::Load(du, words[m][2]), w11 = hn::Load(du, words[m][3]);
+    const float* rgb = texture.encoding == TextureEncoding::srgb ? tables.srgb : nullptr;
     for (int c = 0; c < 4; ++c) {
       if (!(maps[m].channels & (1u << c))) continue;
-      const float* table = c == 3 ? tables.linear : rgb;
+      const float* table = c == 3 ? nullptr : rgb;  // alpha is linear
       const V top = Mix(Decode(w00, c, table), Decode(w10, c, table), alpha);
       const V bottom = Mix(Decode(w01, c, table), Decode(w11, c, table), alpha);
       hn::BlendedStore(Mix(top, bottom, beta), in, d, res[m][c]);

@@ -178,6 +178,16 @@ TEST(TextureSampleLanes, LevelChosenForKnownMinification) {
   EXPECT_NEAR(value(nearest_level, std::exp2(0.4f)), 10, 1e-4);
 }
 
+// The lanes decode linear codes as float(code) / 255 in float, the table's
+// float(code / 255.0) only if the two agree for every code.
+TEST(TextureSampleLanes, LinearCodeOverTwoHundredFiftyFiveInFloatIsTheTable) {
+  const TexelCodeTables& tables = texel_code_tables();
+  for (int c = 0; c < 256; ++c) {
+    EXPECT_EQ(float(c) / 255.0f, tables.linear[c]) << c;
+    EXPECT_EQ(tables.linear[c], static_cast<float>(c / 255.0)) << c;
+  }
+}
+
 TEST(TextureSampleLanes, ReadsOnlyPowerOfTwoEightBitTextures) {
   std::mt19937 rng(1);
   EXPECT_TRUE(lanes_readable(random_texture(64, 2, TextureEncoding::srgb, Sampler{}, rng)));

@@ -1,0 +1,3 @@
+// The textured gltf-pbr combination for one instruction set; CMake gives this file its flags.
+#define VALGUS_TEXTURED_LANES_ENTRY gltf_textured_lanes_avx512
+#include "shading/textured_lanes_kernel.h"
