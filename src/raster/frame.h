@@ -41,8 +41,19 @@ struct ObjectFrame {
   glm::mat4 mvp;  // projection * view * model
   ShadingMode shading;
   std::uint32_t material;     // used when the mesh has no per-triangle materials
-  std::uint32_t vertex_base;  // first vertex in the frame's vertex arrays
+  std::uint32_t vertex_base;  // first vertex in the frame's vertex arrays (grouped by shading mode, see Frame)
   std::uint64_t triangle_base;  // first triangle in the frame's global triangle order
+};
+
+// The Gouraud colours of the frame's Gouraud vertices, which the vertex stage
+// places after every other object's (Frame): values[i] is frame vertex
+// first + i's, so the other objects' vertices take no room here.
+struct VertexColors {
+  std::uint32_t first = 0;
+  std::vector<glm::vec3> values;
+  bool empty() const { return values.empty(); }
+  const glm::vec3& operator[](std::uint32_t vertex) const { return values[vertex - first]; }
+  glm::vec3& operator[](std::uint32_t vertex) { return values[vertex - first]; }
 };
 
 struct Frame {
@@ -62,13 +73,20 @@ struct Frame {
   bool centroid = false;  // multisampling: a partly covered pixel is shaded at its covered samples' mean
 
   // Vertex stage output, indexed by ObjectFrame::vertex_base + mesh index.
-  // Each array exists only if some object's shading mode reads it (empty
-  // otherwise), which keeps a Gouraud-only frame to 32 bytes per vertex.
+  // The objects' vertices are placed by shading mode, Phong objects' first,
+  // then flat, then Gouraud (each group in object order; triangles keep the
+  // objects' order), so that each array covers only the vertices of the
+  // modes that read it: world_normal the Phong group, world_position the
+  // Phong and flat groups (every vertex if the frame is stylised), the
+  // colours the Gouraud group. A frame mixing the three modes over many
+  // objects (bench many-objects) holds 44 instead of 68 bytes a vertex.
   std::vector<ScreenVertex> screen;
   std::vector<glm::vec3> world_position;  // flat and Phong
   std::vector<glm::vec3> world_normal;    // Phong
-  std::vector<glm::vec3> color_front;     // Gouraud: lit with n
-  std::vector<glm::vec3> color_back;      // Gouraud on double-sided materials: lit with -n
+  VertexColors color_front;               // Gouraud: lit with n
+  VertexColors color_back;                // Gouraud on double-sided materials: lit with -n
+  // Object indices in the order of their vertex_base (the vertex groups).
+  std::vector<std::uint32_t> objects_by_vertex;
   // With a textured material (in any shading mode): the mesh's UV sets
   // ((0, 0) where it has none), world-space tangents (w = handedness, times
   // the sign of det M) and vertex colours (white where it has none).

@@ -39,14 +39,16 @@ void ScreenEdges::store(const Frame& frame, const TileBuffers& buffers, const Ti
   entry.resize(buffers.entries.size());
   for (std::size_t k = 0; k < buffers.entries.size(); ++k) {
     const TileEntry& e = buffers.entries[k];
-    // The object whose vertices hold the triangle's (vertex bases increase).
-    const auto next = std::upper_bound(frame.objects.begin(), frame.objects.end(), e.vertex[0],
-                                       [](std::uint32_t v, const ObjectFrame& o) { return v < o.vertex_base; });
-    const ObjectFrame& object = *(next - 1);
+    // The object whose vertices hold the triangle's (vertex bases increase
+    // along objects_by_vertex).
+    const auto next = std::upper_bound(
+        frame.objects_by_vertex.begin(), frame.objects_by_vertex.end(), e.vertex[0],
+        [&](std::uint32_t v, std::uint32_t object) { return v < frame.objects[object].vertex_base; });
+    const auto o = *(next - 1);
+    const ObjectFrame& object = frame.objects[o];
     const std::vector<glm::vec3>& p = object.mesh->positions;
     const std::uint32_t base = object.vertex_base;
     const glm::vec3 n = glm::cross(p[e.vertex[1] - base] - p[e.vertex[0] - base], p[e.vertex[2] - base] - p[e.vertex[0] - base]);
-    const auto o = static_cast<std::uint32_t>(next - 1 - frame.objects.begin());
     const glm::vec3 world = normal_matrix_[o] * n;
     entry[k] = {glm::normalize(e.back_face ? -world : world), o};
   }

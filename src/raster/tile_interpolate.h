@@ -25,8 +25,9 @@ inline glm::vec3 barycentrics(const TileEntry& entry, int dx, int dy) {
   return b.x * m[0] + b.y * m[1] + b.z * m[2];
 }
 
-template <typename T>
-inline T interpolate(const std::vector<T>& values, const std::uint32_t (&v)[3], const glm::vec3& b) {
+// values: indexed by frame vertex (a vector or VertexColors).
+template <typename Values>
+inline auto interpolate(const Values& values, const std::uint32_t (&v)[3], const glm::vec3& b) {
   return b.x * values[v[0]] + b.y * values[v[1]] + b.z * values[v[2]];
 }
 

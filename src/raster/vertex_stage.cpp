@@ -41,29 +41,39 @@ void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
   if (frame.materials.empty()) frame.materials.push_back({shading::surface_terms(Material{}, scene.ambient),
                                                           ReflectionModel::phong, false});
   frame.objects.clear();
-  std::uint32_t vertices = 0;
   std::uint64_t triangles = 0;
   for (const Object& object : scene.objects) {
     const Mesh& mesh = scene.meshes[object.mesh];
     frame.objects.push_back({&mesh, object.model, frame.view_projection * object.model,
-                             view.depth_only ? ShadingMode::flat : object.shading, object.material, vertices, triangles});
-    vertices += static_cast<std::uint32_t>(mesh.positions.size());
+                             view.depth_only ? ShadingMode::flat : object.shading, object.material, 0, triangles});
     triangles += mesh.triangles.size();
   }
   frame.triangle_count = triangles;
-  bool flat = false, phong = false, gouraud = false, double_sided = false;
-  for (const ObjectFrame& o : frame.objects) {
-    flat |= o.shading == ShadingMode::flat;
-    phong |= o.shading == ShadingMode::phong;
-    gouraud |= o.shading == ShadingMode::gouraud;
-  }
+  // Vertices grouped by shading mode (Frame): Phong, flat, Gouraud.
+  std::uint32_t vertices = 0;
+  frame.objects_by_vertex.clear();
+  const auto place = [&](ShadingMode group) {
+    for (std::uint32_t i = 0; i < frame.objects.size(); ++i) {
+      ObjectFrame& o = frame.objects[i];
+      if (o.shading != group) continue;
+      o.vertex_base = vertices;
+      vertices += static_cast<std::uint32_t>(o.mesh->positions.size());
+      frame.objects_by_vertex.push_back(i);
+    }
+    return vertices;
+  };
+  const std::uint32_t phong_end = place(ShadingMode::phong);
+  const std::uint32_t flat_end = place(ShadingMode::flat);
+  place(ShadingMode::gouraud);
+  bool double_sided = false;
   for (const MaterialFrame& m : frame.materials) double_sided |= m.double_sided;
-  auto size = [vertices](std::vector<glm::vec3>& v, bool needed) { v.resize(needed ? vertices : 0); };
   frame.screen.resize(vertices);
-  size(frame.world_position, (flat || phong || stylised) && !view.depth_only);
-  size(frame.world_normal, phong);
-  size(frame.color_front, gouraud);
-  size(frame.color_back, gouraud && double_sided);
+  frame.world_position.resize(view.depth_only ? 0 : stylised ? vertices : flat_end);
+  frame.world_normal.resize(phong_end);
+  const std::uint32_t gouraud = vertices - flat_end;
+  frame.color_front.first = frame.color_back.first = flat_end;
+  frame.color_front.values.resize(gouraud);
+  frame.color_back.values.resize(double_sided ? gouraud : 0);
   // A depth map reads UVs only for its alpha tests.
   const std::size_t textured_vertices = (view.depth_only ? alpha_tested : textured) ? vertices : 0;
   frame.uv0.resize(textured_vertices);
@@ -80,8 +90,7 @@ struct VertexBatch : shading::PointArrays<kVertexBlock> {
   // With shadows, a vertex's rays start along its own (possibly negated)
   // normal, and its frame index seeds its soft-shadow samples.
   std::uint32_t key[kVertexBlock + shading::kBatchAlign];
-  void light(Frame& frame, std::uint32_t first, int count, std::uint32_t material, std::vector<glm::vec3>& out,
-             float sign) {
+  void light(Frame& frame, std::uint32_t first, int count, std::uint32_t material, VertexColors& out, float sign) {
     if (sign < 0)
       for (int i = 0; i < count; ++i) nx[i] = -nx[i], ny[i] = -ny[i], nz[i] = -nz[i];
     if (frame.shadows)
@@ -133,8 +142,8 @@ void process_vertices(Frame& frame, const ObjectFrame& o, std::uint32_t first, s
     const int count = static_cast<int>(end - start);
     transform_block({&mesh.positions[start], &mesh.normals[start], count, &o.mvp, &o.model, &normal_matrix,
                      frame.width, frame.height, &frame.screen[v],
-                     frame.world_position.empty() ? nullptr : &frame.world_position[v],
-                     frame.world_normal.empty() ? nullptr : &frame.world_normal[v], gouraud ? &lit : nullptr});
+                     v < frame.world_position.size() ? &frame.world_position[v] : nullptr,
+                     v < frame.world_normal.size() ? &frame.world_normal[v] : nullptr, gouraud ? &lit : nullptr});
     if (gouraud) {
       const std::uint32_t material = per_vertex_material ? vertex_material[start] : o.material;
       lit.light(frame, v, count, material, frame.color_front, 1);
