@@ -37,23 +37,20 @@ HWY_INLINE EdgeSteps Steps(DI di, VI px, VI py, VI qx, VI qy, VI ox, VI oy) {
           hn::Neg(hn::ShiftLeft<kSubpixelBits>(dx))};
 }
 
-// Window x and y of the vertices `index` (ScreenVertex is five 32-bit
+// Window x and y of the vertices `index` (ScreenVertex is four 32-bit
 // words, x and y the first two): one 64-bit gather per pair of lanes
 // instead of one 32-bit gather for each.
 HWY_INLINE void Corner(DI di, const std::int32_t* words, VI index, VI& x, VI& y) {
 #if HWY_TARGET == HWY_SCALAR
-  const VI at = hn::Mul(index, hn::Set(di, 5));
+  const VI at = hn::ShiftLeft<2>(index);
   x = hn::GatherIndex(di, words, at);
   y = hn::GatherIndex(di, words + 1, at);
 #else
   const hn::Repartition<std::int64_t, DI> d64;
   const hn::Half<DI> dh;
   const auto pairs = reinterpret_cast<const std::int64_t*>(words);
-  // Byte offsets 20 i = 16 i + 4 i, in 64 bits.
-  const auto offset = [&](auto half) {
-    const auto wide = hn::PromoteTo(d64, half);
-    return hn::Add(hn::ShiftLeft<4>(wide), hn::ShiftLeft<2>(wide));
-  };
+  // Byte offsets 16 i, in 64 bits.
+  const auto offset = [&](auto half) { return hn::ShiftLeft<4>(hn::PromoteTo(d64, half)); };
   const auto lo = hn::BitCast(di, hn::GatherOffset(d64, pairs, offset(hn::LowerHalf(dh, index))));
   const auto hi = hn::BitCast(di, hn::GatherOffset(d64, pairs, offset(hn::UpperHalf(dh, index))));
   x = hn::ConcatEven(di, hi, lo);

@@ -13,20 +13,22 @@ namespace valgus::raster {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr int kSubpixel = 1 << kSubpixelBits;
 
-// A vertex after projection: snapped 24.8 window coordinates, depth and
-// 1/w, valid when outcode is 0 (in front of the camera, inside the guard
-// band); triangles with a vertex outside go through clipping instead.
-struct ScreenVertex {
-  std::int32_t x, y;  // x == kOutsideX exactly when outcode != 0
-  float z;      // window depth in [0, 1]
-  float inv_w;  // 1 / w_clip, for perspective-correct interpolation
-  std::uint32_t outcode;
-};
-
 // The x of a vertex outside the view volume: lets the setup kernel tell
 // such vertices by their position alone (a valid x lies within the guard
 // band, far from it).
 inline constexpr std::int32_t kOutsideX = INT32_MIN;
+
+// A vertex after projection: snapped 24.8 window coordinates, depth and
+// 1/w, valid when outcode is 0 (in front of the camera, inside the guard
+// band); triangles with a vertex outside go through clipping instead.
+// 16 bytes, four to a cache line: an outside vertex has no window position,
+// so x marks it (kOutsideX) and y holds its outcode.
+struct ScreenVertex {
+  std::int32_t x, y;  // x == kOutsideX exactly when the outcode is not 0; then y is the outcode
+  float z;      // window depth in [0, 1] (0 outside)
+  float inv_w;  // 1 / w_clip, for perspective-correct interpolation (0 outside)
+  std::uint32_t outcode() const { return x == kOutsideX ? static_cast<std::uint32_t>(y) : 0u; }
+};
 
 // Barycentric coordinates, in the original triangle, of a clipped
 // sub-triangle's three vertices.

@@ -356,9 +356,9 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   const hn::Repartition<double, decltype(df)> dd;
   const std::int32_t* words = reinterpret_cast<const std::int32_t*>(f.screen.data());
   const float* floats = reinterpret_cast<const float*>(f.screen.data());
-  const VI five = hn::Set(di, 5);
-  const VI i0 = hn::Mul(hn::Load(di, b.vertex[0]), five), i1 = hn::Mul(hn::Load(di, b.vertex[1]), five),
-           i2 = hn::Mul(hn::Load(di, b.vertex[2]), five);
+  // Word indices of the vertices' x (ScreenVertex is four 32-bit words).
+  const VI i0 = hn::ShiftLeft<2>(hn::Load(di, b.vertex[0])), i1 = hn::ShiftLeft<2>(hn::Load(di, b.vertex[1])),
+           i2 = hn::ShiftLeft<2>(hn::Load(di, b.vertex[2]));
   VI x0, y0, x1, y1, x2, y2;
   x0 = hn::GatherIndex(di, words, i0), y0 = hn::GatherIndex(di, words + 1, i0);
   x1 = hn::GatherIndex(di, words, i1), y1 = hn::GatherIndex(di, words + 1, i1);

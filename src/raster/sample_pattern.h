@@ -66,7 +66,7 @@ Corners moved_to_sample(const Corners& t, const SamplePattern& pattern, int s, i
   ScreenVertex v[3];
   for (int k = 0; k < 3; ++k) {
     moved.x[k] -= ox, moved.y[k] -= oy;
-    v[k] = {moved.x[k], moved.y[k], 0, 0, 0};
+    v[k] = {moved.x[k], moved.y[k], 0, 0};
   }
   moved.box = pixel_box(v[0], v[1], v[2], x1, y1);
   return moved;

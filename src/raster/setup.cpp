@@ -83,7 +83,7 @@ bool emit_clipped(const Frame& f, const TileGrid& grid, SetupChunk& chunk, const
     const glm::vec3& b = poly[i].bary;
     const int corner = b == glm::vec3(1, 0, 0) ? 0 : b == glm::vec3(0, 1, 0) ? 1 : b == glm::vec3(0, 0, 1) ? 2 : -1;
     const ScreenVertex* kept = corner >= 0 ? &f.screen[src.object->vertex_base + original[corner]] : nullptr;
-    screen[i] = kept && kept->outcode == 0 ? *kept : project(poly[i].clip, f.width, f.height);
+    screen[i] = kept && kept->outcode() == 0 ? *kept : project(poly[i].clip, f.width, f.height);
   }
   bool any = false;
   for (int i = 1; i + 1 < n; ++i) {
@@ -123,7 +123,7 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
       const ScreenVertex& v0 = screen[tri.x];
       const ScreenVertex& v1 = screen[tri.y];
       const ScreenVertex& v2 = screen[tri.z];
-      if (v0.outcode & v1.outcode & v2.outcode) {  // wholly outside one plane
+      if (v0.outcode() & v1.outcode() & v2.outcode()) {  // wholly outside one plane
         ++chunk.culled;
         return;
       }
@@ -133,7 +133,7 @@ void setup_chunk(const Frame& frame, const TileGrid& grid, SetupChunk& chunk) {
         src.material = mesh.triangle_material[local];
         src.double_sided = frame.materials[src.material].double_sided;
       }
-      const std::uint32_t crossing = v0.outcode | v1.outcode | v2.outcode;
+      const std::uint32_t crossing = v0.outcode() | v1.outcode() | v2.outcode();
       const bool kept = crossing ? emit_clipped(frame, grid, chunk, src, crossing)
                                  : emit(frame, grid, chunk, src, v0, v1, v2,
                                         static_cast<std::uint32_t>(o.triangle_base + local - chunk.first), nullptr);

@@ -22,7 +22,7 @@ void Setup(SetupBlock& b) {
   const DU du;
   const int N = static_cast<int>(hn::Lanes(di));
   const std::int32_t* words = reinterpret_cast<const std::int32_t*>(b.screen);
-  static_assert(sizeof(ScreenVertex) == 5 * sizeof(std::int32_t));
+  static_assert(sizeof(ScreenVertex) == 4 * sizeof(std::int32_t));
   const VI zero = hn::Zero(di), minus_one = hn::Set(di, -1);
   const VI round_up = hn::Set(di, kSubpixel - 1), half = hn::Set(di, kSubpixel / 2);
   const VI outside_x = hn::Set(di, kOutsideX);

@@ -28,7 +28,7 @@ inline ScreenVertex project(const glm::vec4& clip, int width, int height) {
   const float inv_w = 1.0f / clip.w;
   const glm::vec3 win = ndc_to_window(glm::vec3(clip) * inv_w, width, height);
   return {static_cast<std::int32_t>(std::lrint(win.x * kSubpixel)),
-          static_cast<std::int32_t>(std::lrint(win.y * kSubpixel)), win.z, inv_w, 0};
+          static_cast<std::int32_t>(std::lrint(win.y * kSubpixel)), win.z, inv_w};
 }
 
 // A triangle's box of pixel centres, inclusive; empty when min > max.

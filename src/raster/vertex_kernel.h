@@ -55,19 +55,18 @@ HWY_INLINE void Lanes(const VertexBlock& b, const float* p, const float* n, Scre
   const V wz = hn::MulAdd(hn::Mul(cz, inv_w), half, half);
   const auto inside = hn::RebindMask(d, hn::Eq(code, hn::Zero(di)));
   const V sub = hn::Set(d, float(kSubpixel));
-  // Outside vertices are clipped instead; keep their values finite and
-  // zero, x the marker kOutsideX.
+  // Outside vertices are clipped instead: x the marker kOutsideX, y the
+  // outcode (ScreenVertex), z and 1/w zero.
   const auto X = hn::IfThenElse(hn::RebindMask(di, inside), hn::NearestInt(hn::Mul(wx, sub)), hn::Set(di, kOutsideX));
-  const auto Y = hn::NearestInt(hn::IfThenElseZero(inside, hn::Mul(wy, sub)));
-  alignas(64) std::int32_t xs[16], ys[16], codes[16];
+  const auto Y = hn::IfThenElse(hn::RebindMask(di, inside), hn::NearestInt(hn::IfThenElseZero(inside, hn::Mul(wy, sub))), code);
+  alignas(64) std::int32_t xs[16], ys[16];
   alignas(64) float zs[16], ws[16];
   hn::Store(X, di, xs);
   hn::Store(Y, di, ys);
-  hn::Store(code, di, codes);
   hn::Store(hn::IfThenElseZero(inside, wz), d, zs);
   hn::Store(hn::IfThenElseZero(inside, inv_w), d, ws);
   for (std::size_t i = 0; i < N; ++i)
-    screen[i] = {xs[i], ys[i], zs[i], ws[i], static_cast<std::uint32_t>(codes[i])};
+    screen[i] = {xs[i], ys[i], zs[i], ws[i]};
 
   const glm::mat4& m = *b.model;
   const V px = hn::Add(Row(d, m, 0, x, y, z), hn::Set(d, m[3][0]));

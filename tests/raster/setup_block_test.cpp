@@ -65,7 +65,7 @@ std::vector<Expected> reference(const std::vector<glm::uvec3>& tris, const std::
   for (std::uint32_t i = 0; i < tris.size(); ++i) {
     const ScreenVertex &a = screen[tris[i].x], &b = screen[tris[i].y], &c = screen[tris[i].z];
     // A vertex outside the view volume: the scalar path culls or clips.
-    if (a.outcode | b.outcode | c.outcode) {
+    if (a.outcode() | b.outcode() | c.outcode()) {
       out.push_back({i, true, {}});
       continue;
     }
@@ -100,9 +100,9 @@ void random_mesh(unsigned seed, std::vector<glm::uvec3>& tris, std::vector<Scree
     const int cx = std::uniform_int_distribution<int>(-20 * kSubpixel, (kWidth + 20) * kSubpixel)(rng);
     const int cy = std::uniform_int_distribution<int>(-20 * kSubpixel, (kHeight + 20) * kSubpixel)(rng);
     for (int k = 0; k < 3; ++k) {
-      ScreenVertex v{cx + around(rng), cy + around(rng), 0.5f, 1.0f, 0};
+      ScreenVertex v{cx + around(rng), cy + around(rng), 0.5f, 1.0f};
       if (coin(rng) < 10) v.x = v.x / kSubpixel * kSubpixel + kSubpixel / 2;  // on a centre
-      if (coin(rng) < 4) v.outcode = 1u << (coin(rng) % 6), v.x = kOutsideX;  // as the vertex stage marks it
+      if (coin(rng) < 4) v.y = 1 << (coin(rng) % 6), v.x = kOutsideX;  // as the vertex stage marks it
       screen.push_back(v);
     }
     const auto base = static_cast<unsigned>(screen.size() - 3);
