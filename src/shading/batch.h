@@ -2,7 +2,8 @@
 // The lecture's illumination for many points at once, SIMD across points
 // (Highway, dispatched at run time to the best instruction set the CPU has).
 // Same formula, same float arithmetic as illuminate() in reflection.h except
-// for pow, computed as exp(n log x), and the ulp-level rounding of the
+// for pow, computed by products for whole exponents and as exp(n log x) for
+// others (whole_power.h), and the ulp-level rounding of the
 // gltf-pbr lanes (gltf_pbr_lanes-inl.h): within a few ulp. Phong,
 // Blinn-Phong and gltf-pbr run in lanes; the Cook-Torrance models one point
 // at a time through the scalar illuminate().

@@ -34,6 +34,7 @@ void Illuminate(const SurfaceTerms& s, const PreparedLight* lights, std::size_t 
   const D d;
   const std::size_t N = hn::Lanes(d);
   const V zero = hn::Zero(d), two = hn::Set(d, 2.0f);
+  const float spec_floor = whole_power_floor(s.n);
   for (std::size_t i = 0; i < batch.count; i += N) {
     const V px = hn::LoadU(d, batch.px + i), py = hn::LoadU(d, batch.py + i), pz = hn::LoadU(d, batch.pz + i);
     const V nx = hn::LoadU(d, batch.nx + i), ny = hn::LoadU(d, batch.ny + i), nz = hn::LoadU(d, batch.nz + i);
@@ -55,7 +56,7 @@ void Illuminate(const SurfaceTerms& s, const PreparedLight* lights, std::size_t 
         const V rx = hn::Sub(hn::Mul(k2, nx), lx), ry = hn::Sub(hn::Mul(k2, ny), ly), rz = hn::Sub(hn::Mul(k2, nz), lz);
         cos_spec = Dot(rx, ry, rz, vx, vy, vz);
       }
-      const V spec = PowClamped(d, cos_spec, s.n);
+      const V spec = PowClamped(d, cos_spec, s.n, spec_floor);
       // Lit only where n.l > 0 and the light reaches the point.
       const auto lit = Lit(n_dot_l, scale);
       V weight = hn::IfThenElseZero(lit, scale);

@@ -9,15 +9,32 @@
 #include <hwy/contrib/math/math-inl.h>
 
 #include "shading/light.h"
+#include "shading/whole_power.h"
+
+#include <bit>
 
 HWY_BEFORE_NAMESPACE();
 namespace valgus::shading::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// max(x, 0)^e for e >= 0, with 0^0 = 1 as std::pow has it.
+// max(x, 0)^e for e >= 0, with 0^0 = 1 as std::pow has it. A whole
+// exponent (whole_power.h) is raised by products over its bits, left to
+// right, with bases under `floor` = whole_power_floor(e) taken as 0; any
+// other by exp(e log x).
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE V PowClamped(D d, V x, float e) {
+HWY_INLINE V PowClamped(D d, V x, float e, float floor) {
   if (e == 0.0f) return hn::Set(d, 1.0f);
+  if (whole_power(e)) {
+    const unsigned n = static_cast<unsigned>(e);
+    // Also 0 where x <= 0 or is NaN (the comparison is false), as below.
+    const V base = hn::IfThenElseZero(hn::Ge(x, hn::Set(d, floor)), hn::Max(x, hn::Zero(d)));
+    V p = base;
+    for (int bit = std::bit_width(n) - 2; bit >= 0; --bit) {
+      p = hn::Mul(p, p);
+      if ((n >> bit) & 1u) p = hn::Mul(p, base);
+    }
+    return p;
+  }
   const V positive = hn::Max(x, hn::Set(d, 1e-30f));  // Log wants (0, inf)
   const V p = hn::Exp(d, hn::Mul(hn::Set(d, e), hn::Log(d, positive)));
   return hn::IfThenElseZero(hn::Gt(x, hn::Zero(d)), p);
@@ -73,7 +90,7 @@ HWY_INLINE void LightIncidence(D d, const PreparedLight& light, V px, V py, V pz
         const V cos_angle = hn::Neg(Dot(lx, ly, lz, hn::Set(d, light.spot_axis.x), hn::Set(d, light.spot_axis.y),
                                         hn::Set(d, light.spot_axis.z)));
         const V spot = hn::IfThenElseZero(hn::Ge(cos_angle, hn::Set(d, light.cos_cutoff)),
-                                          light.exponent == 0.0f ? one : PowClamped(d, cos_angle, light.exponent));
+                                          light.exponent == 0.0f ? one : PowClamped(d, cos_angle, light.exponent, light.exponent_floor));
         scale = hn::Mul(scale, spot);
       }
     }

@@ -1,5 +1,7 @@
 #include "shading/light.h"
 
+#include "shading/whole_power.h"
+
 namespace valgus::shading {
 
 PreparedLight prepare(const Light& light) {
@@ -11,6 +13,7 @@ PreparedLight prepare(const Light& light) {
   p.spot_axis = glm::normalize(light.direction);
   p.attenuation = light.attenuation;
   p.exponent = light.exponent;
+  p.exponent_floor = whole_power_floor(light.exponent);
   p.cos_cutoff = std::cos(glm::radians(light.cutoff_deg));
   p.gltf = light.falloff == LightFalloff::gltf;
   const float r2 = light.range * light.range;

@@ -22,6 +22,7 @@ struct PreparedLight {
   glm::vec3 spot_axis;    // spot: s (unit)
   glm::vec3 attenuation;  // c0, c1, c2
   float exponent;
+  float exponent_floor;  // whole_power_floor(exponent) (whole_power.h), for the lanes' spot
   float cos_cutoff;
   // KHR_lights_punctual falloff (LightFalloff::gltf): 1 / range^4 (0 for an
   // infinite range) and the smooth cone's scale and offset.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -59,6 +60,44 @@ void compare(ReflectionModel model, float shininess, LightFalloff falloff = Ligh
 }
 
 TEST(ShadingBatch, PhongMatchesScalar) { compare(ReflectionModel::phong, 32); }
+// Whole exponents are raised by products (whole_power.h), others by exp(e log x).
+// (Much larger exponents amplify the ulp by which the two compute cos_spec
+// beyond compare()'s tolerance: the closed-form test below covers them.)
+TEST(ShadingBatch, WholeShininessMatchesScalar) {
+  compare(ReflectionModel::phong, 40);
+  compare(ReflectionModel::blinn_phong, 128);
+}
+
+// The specular term alone, cos^e against the closed form: a directional
+// light along the normal (0, 0, 1) reflects into r = n, so Phong's cos_spec
+// is n.v, v from the point (x, 0, 0) to the eye (0, 0, 1): 1 / sqrt(1 + x^2).
+// With k_s = L = 1 and no ambient or diffuse term the colour is cos^e.
+TEST(ShadingBatch, SpecularPowerIsTheClosedForm) {
+  const std::vector<double> cosines = {1.0, 0.9999, 0.999, 0.99, 0.9, 0.7, 0.5, 0.2, 0.1, 0.01};
+  Light light;
+  light.direction = {0, 0, -1};
+  light.color = {1, 1, 1};
+  const auto lights = prepare(std::vector<Light>{light});
+  for (const float e : {1.0f, 2.0f, 3.0f, 5.0f, 40.0f, 128.0f, 1000.0f, 1024.0f, 1025.0f, 40.5f}) {
+    const std::size_t cap = round_up_to_batch(cosines.size());
+    std::vector<float> px(cap, 0), py(cap, 0), pz(cap, 0), nx(cap, 0), ny(cap, 0), nz(cap, 1), r(cap), g(cap), b(cap);
+    for (std::size_t i = 0; i < cosines.size(); ++i)
+      px[i] = static_cast<float>(std::sqrt(1 / (cosines[i] * cosines[i]) - 1));
+    const SurfaceTerms s{{0, 0, 0}, {0, 0, 0}, {1, 1, 1}, e};
+    illuminate_batch(ReflectionModel::phong, s, lights, {0, 0, 1},
+                     {px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data(), r.data(), g.data(), b.data(),
+                      cosines.size()});
+    for (std::size_t i = 0; i < cosines.size(); ++i) {
+      const double x = px[i], c = 1 / std::sqrt(1 + x * x);  // of the float point
+      const double want = std::pow(c, double(e));
+      // The float v is within an ulp or two, which e amplifies; powers
+      // under 1e-30 may come out as 0.
+      const double tolerance = (e + 8) * 4e-7 * want + 1e-30;
+      EXPECT_NEAR(r[i], want, tolerance) << "e " << e << " cos " << c;
+      EXPECT_EQ(r[i], g[i]);
+    }
+  }
+}
 TEST(ShadingBatch, BlinnPhongMatchesScalar) { compare(ReflectionModel::blinn_phong, 12.5f); }
 TEST(ShadingBatch, ShininessZeroIsOne) { compare(ReflectionModel::phong, 0); }
 TEST(ShadingBatch, GltfLightsMatchScalar) {
