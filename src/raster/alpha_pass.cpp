@@ -140,17 +140,22 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
   return {lit * glm::vec3(base), base.w};
 }
 
-void add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
-                        TexturedBatch& batch) {
-  const glm::vec3 b = barycentrics(e, dx, dy);
+void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx0, int dx1, int dy,
+                      TexturedBatch& batch) {
+  const int n = dx1 - dx0;
+  glm::vec3 b[kTileSize + 1], b_dy[kTileSize];
+  for (int k = 0; k <= n; ++k) b[k] = barycentrics(e, dx0 + k, dy);
+  for (int k = 0; k < n; ++k) b_dy[k] = barycentrics(e, dx0 + k, dy + 1);
   const MaterialFrame& m = frame.materials[e.material];
-  batch.add(e.material,
-            texture_inputs(frame, m, e.vertex, b, barycentrics(e, dx + 1, dy), barycentrics(e, dx, dy + 1)),
-            glm::normalize(interpolate(frame.world_normal, e.vertex, b)), e.back_face,
-            interpolate(frame.world_position, e.vertex, b),
-            frame.shadows ? geometric_normal(frame, e) : glm::vec3(0),  // read by shadow rays only
-            static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx),
-            static_cast<std::uint16_t>(dy * kTileSize + dx));
+  texture_inputs_run(frame, m, e.vertex, b, b_dy, n, batch.inputs + batch.count);
+  const glm::vec3 g = frame.shadows ? geometric_normal(frame, e) : glm::vec3(0);  // read by shadow rays only
+  for (int k = 0; k < n; ++k) {
+    const int dx = dx0 + k;
+    batch.add(e.material, glm::normalize(interpolate(frame.world_normal, e.vertex, b[k])), e.back_face,
+              interpolate(frame.world_position, e.vertex, b[k]), g,
+              static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx),
+              static_cast<std::uint16_t>(dy * kTileSize + dx));
+  }
 }
 
 glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy) {
@@ -159,7 +164,7 @@ glm::vec4 blend_entry_color(const Frame& frame, const TileEntry& e, const TileRe
   // covering blend triangle; per thread, so no allocation per pixel.
   thread_local TexturedBatch one;
   one.count = 0;
-  add_textured_pixel(frame, e, rect, dx, dy, one);
+  add_textured_run(frame, e, rect, dx, dx + 1, dy, one);
   light_textured_batch(frame, one);
   return {one.r[0], one.g[0], one.b[0], one.alpha[0]};
 }

@@ -39,10 +39,11 @@ void masked_samples(const Frame& frame, const RasterCorners& t, TileEntry entry,
 // vertices times the pixel's base colour (GL_MODULATE, docs/shading.md).
 glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, int dy);
 
-// Adds pixel (dx, dy) of the tile `rect`, a textured Phong pixel of entry
-// e, to `batch`, whose maps are read when it is lit (textured_shadows.h).
-void add_textured_pixel(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx, int dy,
-                        TexturedBatch& batch);
+// Adds pixels dx0 .. dx1 - 1 of row dy of the tile `rect`, textured Phong
+// pixels of entry e, to `batch` (which has room for them), whose maps are
+// read when it is lit (textured_shadows.h).
+void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx0, int dx1, int dy,
+                      TexturedBatch& batch);
 
 // textured_entry_color for a blend pixel of the tile `rect`, shadowed as
 // opaque pixels are when the frame has shadows (its Phong pixels through the shadowed

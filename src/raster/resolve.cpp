@@ -260,9 +260,12 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         textured = frame.materials[entry.material].textured;
       }
       if (textured) {
-        const int dx = x - rect.x0, dy = y - rect.y0;
+        // This pixel and the next ones of the row that the same entry won,
+        // as far as the batch has room.
         if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, rect, out);
-        add_textured_pixel(frame, entry, rect, dx, dy, buf.textured);
+        const int end = std::min(run_end(ids, x, rect.x1), x + (kTexturedBatch - buf.textured.count));
+        add_textured_run(frame, entry, rect, x - rect.x0, end - rect.x0, y - rect.y0, buf.textured);
+        x = end - 1;
         continue;
       }
       // This pixel and the next ones of the row that the same entry won.

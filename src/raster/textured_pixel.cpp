@@ -10,12 +10,6 @@ T at(const std::vector<T>& values, const std::uint32_t (&v)[3], const glm::vec3&
   return b.x * values[v[0]] + b.y * values[v[1]] + b.z * values[v[2]];
 }
 
-shading::SurfaceUV uv_at(const std::vector<glm::vec2>& set, const std::uint32_t (&v)[3], const glm::vec3& b,
-                         const glm::vec3& b_dx, const glm::vec3& b_dy) {
-  const glm::vec2 uv = at(set, v, b);
-  return {uv, at(set, v, b_dx) - uv, at(set, v, b_dy) - uv};
-}
-
 // Whether any of the material's maps reads TEXCOORD_1 (most read only 0).
 bool reads_uv1(const Material& m) {
   for (const TextureRef& r : m.textures.slots)
@@ -23,13 +17,23 @@ bool reads_uv1(const Material& m) {
   return false;
 }
 
-shading::TextureInputs inputs(const Frame& frame, const Material& m, const std::uint32_t (&v)[3], const glm::vec3& b,
-                              const glm::vec3& b_dx, const glm::vec3& b_dy, bool tangent) {
+// One UV set along a run: pixel k's uv at b[k], its differences to the
+// next centres along x (pixel k + 1's uv, at b[k + 1]) and y (at b_dy[k]).
+void uv_run(const std::vector<glm::vec2>& set, const std::uint32_t (&v)[3], const glm::vec3* b, const glm::vec3* b_dy,
+            int n, int k_set, shading::TextureInputs* out) {
+  glm::vec2 uv = at(set, v, b[0]);
+  for (int k = 0; k < n; ++k) {
+    const glm::vec2 next = at(set, v, b[k + 1]);
+    out[k].set[k_set] = {uv, next - uv, at(set, v, b_dy[k]) - uv};
+    uv = next;
+  }
+}
+
+shading::TextureInputs inputs(const Frame& frame, const MaterialFrame& m, const std::uint32_t (&v)[3],
+                              const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy) {
+  const glm::vec3 row[2] = {b, b_dx};
   shading::TextureInputs in;
-  in.set[0] = uv_at(frame.uv0, v, b, b_dx, b_dy);
-  if (reads_uv1(m)) in.set[1] = uv_at(frame.uv1, v, b, b_dx, b_dy);
-  in.vertex_color = at(frame.vertex_color, v, b);
-  if (tangent) in.tangent = at(frame.world_tangent, v, b);
+  texture_inputs_run(frame, m, v, row, &b_dy, 1, &in);
   return in;
 }
 
@@ -39,22 +43,26 @@ shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFr
   return {&m.terms, m.ambient_term, m.material, frame.textures};
 }
 
-shading::TextureInputs texture_inputs(const Frame& frame, const MaterialFrame& material,
-                                      const std::uint32_t (&vertex)[3], const glm::vec3& b, const glm::vec3& b_dx,
-                                      const glm::vec3& b_dy) {
-  return inputs(frame, *material.material, vertex, b, b_dx, b_dy, true);
+void texture_inputs_run(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                        const glm::vec3* b, const glm::vec3* b_dy, int n, shading::TextureInputs* out) {
+  uv_run(frame.uv0, vertex, b, b_dy, n, 0, out);
+  if (reads_uv1(*material.material)) uv_run(frame.uv1, vertex, b, b_dy, n, 1, out);
+  for (int k = 0; k < n; ++k) {
+    out[k].vertex_color = at(frame.vertex_color, vertex, b[k]);
+    out[k].tangent = at(frame.world_tangent, vertex, b[k]);
+  }
 }
 
 glm::vec4 pixel_base_color(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                            const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy) {
   return shading::textured_base_color(textured_material(frame, material),
-                                      inputs(frame, *material.material, vertex, b, b_dx, b_dy, false));
+                                      inputs(frame, material, vertex, b, b_dx, b_dy));
 }
 
 TexturedPoint textured_point(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
                              const glm::vec3& b, const glm::vec3& b_dx, const glm::vec3& b_dy, const glm::vec3& n_front,
                              bool back_face) {
-  return shading::textured_point(textured_material(frame, material), texture_inputs(frame, material, vertex, b, b_dx, b_dy),
+  return shading::textured_point(textured_material(frame, material), inputs(frame, material, vertex, b, b_dx, b_dy),
                                  n_front, back_face);
 }
 

@@ -17,11 +17,13 @@ using shading::TexturedPoint;
 // The material's view for shading::textured_point(s).
 shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFrame& m);
 
-// What the pixel's maps are read with (textured_point's inputs): its UVs and
-// their differences to the next pixel centres, COLOR_0 and the tangent.
-shading::TextureInputs texture_inputs(const Frame& frame, const MaterialFrame& material,
-                                      const std::uint32_t (&vertex)[3], const glm::vec3& b, const glm::vec3& b_dx,
-                                      const glm::vec3& b_dy);
+// What the maps of a run of n pixels along a tile row are read with
+// (textured_point's inputs): their UVs and the differences to the next pixel
+// centres, COLOR_0 and the tangent. b[0..n]: the barycentrics of the run's
+// centres and of the centre after it; b_dy[0..n): those one row down. Pixel
+// k's values at the next centre along x are pixel k + 1's own, computed once.
+void texture_inputs_run(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
+                        const glm::vec3* b, const glm::vec3* b_dy, int n, shading::TextureInputs* out);
 
 // b: barycentrics of the pixel centre in the original triangle; b_dx, b_dy:
 // those of the next pixel centres along +x and +y (the same planes, one

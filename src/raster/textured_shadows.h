@@ -32,14 +32,15 @@ struct TexturedBatch : shading::PointArrays<kTexturedBatch>, ShadowInputs<kTextu
   int count = 0;
   int others = 0;  // points not gltf-pbr (lit by the scalar path)
 
-  // p: the point; g: the geometric normal on the visible side (rays start
-  // along it); key: the frame pixel index (seeds soft shadows).
-  void add(std::uint32_t m, const shading::TextureInputs& in, const glm::vec3& n, bool back, const glm::vec3& p,
-           const glm::vec3& g, std::uint32_t key, std::uint16_t local) {
+  // Point count, whose inputs[count] the caller has written: n its
+  // interpolated front-side unit normal, back whether the back is seen; p
+  // the point; g the geometric normal on the visible side (rays start along
+  // it); key the frame pixel index (seeds soft shadows).
+  void add(std::uint32_t m, const glm::vec3& n, bool back, const glm::vec3& p, const glm::vec3& g, std::uint32_t key,
+           std::uint16_t local) {
     const int i = count++;
     px[i] = p.x, py[i] = p.y, pz[i] = p.z;
     set_shadow(i, g, key);
-    inputs[i] = in;
     n_front[i] = n;
     back_face[i] = back;
     material[i] = m;

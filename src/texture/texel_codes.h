@@ -11,9 +11,10 @@ namespace valgus {
 
 // Every 8-bit code's value: srgb[c] = srgb_code_to_linear(c, 255) (the exact
 // IEC 61966-2-1 curve, rounded once to float), linear[c] = float(c / 255).
-// What GL's SRGB8_ALPHA8 and RGBA8 formats return for each code. (Four table
-// loads a texel: converting the four bytes in lanes and dividing by 255
-// measured no faster, docs/performance.md.)
+// What GL's SRGB8_ALPHA8 and RGBA8 formats return for each code. (The
+// scalar sampler makes four table loads a texel; the lanes sampler,
+// sample_lanes.h, gathers sRGB codes from `srgb` and divides linear codes by
+// 255 in float, which gives `linear` exactly.)
 struct TexelCodeTables {
   float srgb[256];
   float linear[256];
