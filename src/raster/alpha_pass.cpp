@@ -1,5 +1,6 @@
 #include "raster/alpha_pass.h"
 
+#include "raster/phong_run.h"
 #include "raster/textured_pixel.h"
 
 #include <vector>
@@ -148,11 +149,19 @@ void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& re
   for (int k = 0; k < n; ++k) b_dy[k] = barycentrics(e, dx0 + k, dy + 1);
   const MaterialFrame& m = frame.materials[e.material];
   texture_inputs_run(frame, m, e.vertex, b, b_dy, n, batch.inputs + batch.count);
+  // Positions and front-side unit normals by the Phong run kernel (the
+  // scalar interpolate() and glm::normalize() bit for bit), the positions
+  // straight into the batch.
+  alignas(64) float nx[kTileSize + shading::kBatchAlign], ny[kTileSize + shading::kBatchAlign],
+      nz[kTileSize + shading::kBatchAlign];
+  const int first = batch.count;
+  interpolate_phong_run({&e.planes, e.bary, frame.world_position.data(), frame.world_normal.data(), e.vertex, false,
+                         dx0, dy, n},
+                        batch.px + first, batch.py + first, batch.pz + first, nx, ny, nz);
   const glm::vec3 g = frame.shadows ? geometric_normal(frame, e) : glm::vec3(0);  // read by shadow rays only
   for (int k = 0; k < n; ++k) {
     const int dx = dx0 + k;
-    batch.add(e.material, glm::normalize(interpolate(frame.world_normal, e.vertex, b[k])), e.back_face,
-              interpolate(frame.world_position, e.vertex, b[k]), g,
+    batch.add(e.material, {nx[k], ny[k], nz[k]}, e.back_face, g,
               static_cast<std::uint32_t>((rect.y0 + dy) * frame.width + rect.x0 + dx),
               static_cast<std::uint16_t>(dy * kTileSize + dx));
   }

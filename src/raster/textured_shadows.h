@@ -32,14 +32,13 @@ struct TexturedBatch : shading::PointArrays<kTexturedBatch>, ShadowInputs<kTextu
   int count = 0;
   int others = 0;  // points not gltf-pbr (lit by the scalar path)
 
-  // Point count, whose inputs[count] the caller has written: n its
-  // interpolated front-side unit normal, back whether the back is seen; p
-  // the point; g the geometric normal on the visible side (rays start along
-  // it); key the frame pixel index (seeds soft shadows).
-  void add(std::uint32_t m, const glm::vec3& n, bool back, const glm::vec3& p, const glm::vec3& g, std::uint32_t key,
+  // Point count, whose inputs[count] and position (px, py, pz) the caller
+  // has written: n its interpolated front-side unit normal, back whether
+  // the back is seen; g the geometric normal on the visible side (rays
+  // start along it); key the frame pixel index (seeds soft shadows).
+  void add(std::uint32_t m, const glm::vec3& n, bool back, const glm::vec3& g, std::uint32_t key,
            std::uint16_t local) {
     const int i = count++;
-    px[i] = p.x, py[i] = p.y, pz[i] = p.z;
     set_shadow(i, g, key);
     n_front[i] = n;
     back_face[i] = back;
