@@ -1,7 +1,7 @@
 #pragma once
 // Texture maps sampled for many points at once (docs/design.md, "Texture
 // sampling in lanes"): what sample_footprint(texel_footprint(...)) gives one
-// point, for 8 (AVX2) or 16 (AVX-512) points per vector, with the texel
+// point, for 8 points per vector (AVX2 and AVX-512 alike), with the texel
 // words fetched by vector gathers so that the cache misses of many points
 // overlap. The same operations in the same order as the scalar path
 // (sample_texture.cpp, texture_lod.cpp, texture_transform.cpp), nothing

@@ -16,7 +16,11 @@ HWY_BEFORE_NAMESPACE();
 namespace valgus::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-using D = hn::ScalableTag<float>;
+// At most 8 lanes, also in the AVX-512 copy: measured on the helmet (1
+// thread, 4 alternating pairs), 16-lane gathers made the frame 8-36 %
+// slower than 8-lane ones (a 16-lane gather waits for its slowest of 16
+// misses, and the loop over a vector's distinct levels runs more often).
+using D = hn::CappedTag<float, 8>;
 using DI = hn::RebindToSigned<D>;
 using DU = hn::RebindToUnsigned<D>;
 using V = hn::Vec<D>;
