@@ -341,6 +341,55 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
   return bits;
 }
 
+// The depth test of batch lane l's covered centres of sample s against that
+// sample's planes; returns whether any passed. The centres of one triangle
+// are distinct pixels, so testing a row's covered centres together is the
+// same as testing them one at a time (the same depths, the same LESS). A
+// box with few covered centres (most of a dense mesh's) is tested one by
+// one; the rows need masked loads and stores that cannot touch pixels
+// beyond the box (AVX2 and AVX-512), so the baseline target tests one by one.
+HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rect, float* depth, std::uint32_t* ids,
+                          std::uint32_t id) {
+  const std::uint64_t mask = b.covered[s][0][l] | std::uint64_t(b.covered[s][1][l]) << 32;
+  const int origin = (b.y0[s][l] - rect.y0) * kTileSize + (b.x0[s][l] - rect.x0);
+  bool won = false;
+  if (HWY_TARGET > HWY_AVX2 || std::popcount(mask) <= 3) {
+    for (std::uint64_t bits = mask; bits; bits &= bits - 1) {
+      const int q = std::countr_zero(bits);
+      const int index = origin + (q / kBatchBox) * kTileSize + q % kBatchBox;
+      if (b.z[s][q][l] < depth[index]) {
+        depth[index] = b.z[s][q][l];
+        ids[index] = id;
+        won = true;
+      }
+    }
+    return won;
+  }
+  const hn::CappedTag<float, kBatchBox> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  const int N = static_cast<int>(hn::Lanes(d));
+  const unsigned lane_bits = (1u << N) - 1;
+  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
+  const auto vid = hn::Set(du, id);
+  for (int j = 0; j < kBatchBox; ++j) {
+    const auto row = static_cast<unsigned>(mask >> (kBatchBox * j)) & 0xFFu;
+    for (int i = 0; row >> i; i += N) {
+      const auto in = static_cast<std::uint8_t>((row >> i) & lane_bits);
+      if (!in) continue;
+      const auto covered = hn::LoadMaskBits(d, &in);
+      float* z_plane = depth + origin + j * kTileSize + i;
+      const auto z = hn::GatherIndex(d, &b.z[s][kBatchBox * j + i][l], stride);
+      const auto nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, z_plane)));
+      if (hn::AllFalse(d, nearer)) continue;
+      hn::BlendedStore(z, nearer, d, z_plane);
+      hn::BlendedStore(vid, hn::RebindMask(du, nearer), du, ids + origin + j * kTileSize + i);
+      won = true;
+    }
+  }
+  return won;
+}
+
 // Lanes [0, b.count) with their vertex indices set and b.candidate marking
 // the unclipped ones. Multisampled (pattern not null, at most
 // kBatchSamples samples), sample s of a pixel is its centre in the triangle
@@ -566,20 +615,9 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           }
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (int s = 0; s < (pattern ? pattern->count : 1); ++s) {
-            float* depth = pattern ? buf.samples.depth_plane(s) : buf.depth;
-            std::uint32_t* ids = pattern ? buf.samples.id_plane(s) : buf.id;
-            const std::uint64_t mask = b.covered[s][0][l] | std::uint64_t(b.covered[s][1][l]) << 32;
-            for (std::uint64_t bits = mask; bits; bits &= bits - 1) {
-              const int q = std::countr_zero(bits);
-              const int index = (b.y0[s][l] + q / kBatchBox - rect.y0) * kTileSize + (b.x0[s][l] + q % kBatchBox - rect.x0);
-              if (b.z[s][q][l] < depth[index]) {
-                depth[index] = b.z[s][q][l];
-                ids[index] = id;
-                won = true;
-              }
-            }
-          }
+          for (int s = 0; s < (pattern ? pattern->count : 1); ++s)
+            won |= DepthTest(b, s, l, rect, pattern ? buf.samples.depth_plane(s) : buf.depth,
+                             pattern ? buf.samples.id_plane(s) : buf.id, id);
           if (!won) continue;
           const bool back = b.back & bit;
           TileEntry& e = buf.entries.emplace_back();

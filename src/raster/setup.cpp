@@ -19,14 +19,24 @@ struct TriangleSource {
   bool double_sided;
 };
 
+// The tiles of a box over several, one bin entry each (bin's slow path,
+// out of line so that the common one-tile case inlines into the loops).
+[[gnu::noinline]] void bin_tiles(const TileGrid& grid, SetupChunk& chunk, int tx0, int ty0, int tx1, int ty1,
+                                 std::uint32_t ref) {
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) chunk.bins[ty * grid.tiles_x + tx].push_back(ref);
+}
+
 // Adds the bin entry `ref` to every tile the box touches.
-void bin(const TileGrid& grid, SetupChunk& chunk, const PixelBox& box, std::uint32_t ref) {
+inline void bin(const TileGrid& grid, SetupChunk& chunk, const PixelBox& box, std::uint32_t ref) {
   ++chunk.binned;
   // The box lies in the image: unsigned division by the tile size is a shift.
   const auto tile = [](int pixel) { return static_cast<int>(static_cast<unsigned>(pixel) / kTileSize); };
-  const int tx0 = tile(box.min_x), tx1 = tile(box.max_x), ty1 = tile(box.max_y);
-  for (int ty = tile(box.min_y); ty <= ty1; ++ty)
-    for (int tx = tx0; tx <= tx1; ++tx) chunk.bins[ty * grid.tiles_x + tx].push_back(ref);
+  const int tx0 = tile(box.min_x), tx1 = tile(box.max_x), ty0 = tile(box.min_y), ty1 = tile(box.max_y);
+  if (tx0 == tx1 && ty0 == ty1)  // most triangles of a dense mesh
+    chunk.bins[ty0 * grid.tiles_x + tx0].push_back(ref);
+  else
+    bin_tiles(grid, chunk, tx0, ty0, tx1, ty1, ref);
 }
 
 // Culls one projected triangle and bins it into the tiles its box touches

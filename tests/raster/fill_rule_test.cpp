@@ -184,24 +184,24 @@ TEST(RasterFillRule, SubPixelGridIsWatertight) {
   expect_grid_watertight(32, 32, 3.5, 0.75, 77, 11);
 }
 
-TEST(RasterFillRule, SmallTrianglesOfOneDrawKeepDepthOrderAndCoverage) {
-  // Many small triangles in one draw reach the rasterizer a vector of bin
-  // entries at a time: each must still cover exactly its pixel centres and
-  // be depth-tested after the ones before it. Two coincident jittered grids
-  // of 2.5-pixel cells over two tiles (red drawn first, green second: equal
-  // depths keep the first, LESS) and, nearer the camera, a blue rectangle of
-  // the same small cells over part of them (wins where it covers). Pixels
-  // within a pixel of a rectangle's border are not judged.
+// Many small triangles in one draw reach the rasterizer a vector of bin
+// entries at a time: each must still cover exactly its pixel centres and
+// be depth-tested after the ones before it. Two coincident jittered grids
+// of `pitch`-pixel cells over two tiles (red drawn first, green second:
+// equal depths keep the first, LESS) and, nearer the camera, a blue
+// rectangle of the same cells over part of them (wins where it covers).
+// Pixels within a pixel of a rectangle's border are not judged.
+void expect_small_triangles_keep_depth_order(double pitch) {
   const int size = 80;
   Scene s = pixel_scene(size);
   s.materials = {emissive({1, 0, 0}), emissive({0, 1, 0}), emissive({0, 0, 1})};
-  const Grid g = jittered_grid(s, 28, 4.5, 2.5, 150, 5);
+  const Grid g = jittered_grid(s, int(70 / pitch), 4.5, pitch, 150, 5);  // window 4.5 .. 74.5
   add_triangles(s, g.positions, g.triangles, 0);
   add_triangles(s, g.positions, g.triangles, 1);
   // The blue grid at z = 0.2, whose window positions scale by 1 / (1 - z)
   // about the image centre: its world x = (2X / W - 1)(1 - z) lands on X.
   const float z = 0.2f;
-  Grid near = jittered_grid(s, 12, 20.25, 2.5, 150, 9);  // window 20.25 .. 50.25
+  Grid near = jittered_grid(s, int(30 / pitch), 20.25, pitch, 150, 9);  // window 20.25 .. 50.25
   for (glm::vec3& v : near.positions) v = {v.x * (1 - z), v.y * (1 - z), z};
   add_triangles(s, near.positions, near.triangles, 2);
   const Image image = render(s);
@@ -224,6 +224,17 @@ TEST(RasterFillRule, SmallTrianglesOfOneDrawKeepDepthOrderAndCoverage) {
     }
   EXPECT_EQ(blue, 28 * 28);  // centres 21.5 .. 48.5
   EXPECT_GT(red, 3000);      // 70^2 minus the blue square with its border
+}
+
+TEST(RasterFillRule, SmallTrianglesOfOneDrawKeepDepthOrderAndCoverage) {
+  // 2.5-pixel cells: triangles of a few centres, depth-tested one by one.
+  expect_small_triangles_keep_depth_order(2.5);
+}
+
+TEST(RasterFillRule, SmallTrianglesWithManyCentresKeepDepthOrderAndCoverage) {
+  // 5-pixel cells: triangles of about 12 centres in boxes up to 6 x 6, whose
+  // rows the AVX2 and AVX-512 batch depth-tests a vector at a time.
+  expect_small_triangles_keep_depth_order(5);
 }
 
 TEST(RasterFillRule, SmallTrianglesOfOneDrawCoverEachSampleOnce) {
