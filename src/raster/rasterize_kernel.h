@@ -41,6 +41,7 @@ class BinReader {
     auto it = std::upper_bound(f.objects.begin(), f.objects.end(), chunk.first,
                                [](std::uint64_t t, const ObjectFrame& o) { return t < o.triangle_base; });
     object_ = static_cast<std::size_t>(it - f.objects.begin()) - 1;
+    bounds();
   }
 
   // Which object and mesh triangle an unclipped entry names.
@@ -49,8 +50,8 @@ class BinReader {
   };
   Located locate(std::uint32_t ref) {
     const std::uint64_t g = chunk_.first + ref;
-    while (object_ + 1 < f_.objects.size() && g >= f_.objects[object_ + 1].triangle_base) ++object_;
-    return {static_cast<std::uint32_t>(object_), static_cast<std::uint32_t>(g - f_.objects[object_].triangle_base)};
+    while (g >= next_base_) ++object_, bounds();
+    return {static_cast<std::uint32_t>(object_), static_cast<std::uint32_t>(g - base_)};
   }
 
   Corners read(std::uint32_t ref) {
@@ -94,9 +95,17 @@ class BinReader {
     return c;
   }
 
+  // The cursor object's first triangle and the next object's (one compare
+  // an entry while the entries stay in one object).
+  void bounds() {
+    base_ = f_.objects[object_].triangle_base;
+    next_base_ = object_ + 1 < f_.objects.size() ? f_.objects[object_ + 1].triangle_base : UINT64_MAX;
+  }
+
   const Frame& f_;
   const SetupChunk& chunk_;
   std::size_t object_;
+  std::uint64_t base_ = 0, next_base_ = 0;
 };
 
 struct Edge {
@@ -331,6 +340,31 @@ struct SmallBatch {
   alignas(64) std::uint32_t covered[kBatchSamples][2][kBatch];
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
   std::uint64_t candidate = 0, fast = 0, back = 0;
+};
+
+// What the batch loop reads of an entry's object, looked up again only when
+// the object changes (a bin's entries of one object are consecutive).
+struct ObjectCursor {
+  std::uint32_t index = UINT32_MAX;
+  const ObjectFrame* o = nullptr;
+  const glm::uvec3* triangles = nullptr;
+  const std::uint32_t* triangle_material = nullptr;  // nullptr: o->material for every triangle
+  bool opaque = true;                                // o->material's, without per-triangle materials
+
+  void at(const Frame& f, std::uint32_t object) {
+    if (object == index) return;
+    index = object;
+    o = &f.objects[object];
+    triangles = o->mesh->triangles.data();
+    triangle_material = o->mesh->triangle_material.empty() ? nullptr : o->mesh->triangle_material.data();
+    opaque = f.materials[o->material].alpha == AlphaMode::opaque;
+  }
+  std::uint32_t material(std::uint32_t triangle) const {
+    return triangle_material ? triangle_material[triangle] : o->material;
+  }
+  bool opaque_material(const Frame& f, std::uint32_t material) const {
+    return triangle_material ? f.materials[material].alpha == AlphaMode::opaque : opaque;
+  }
 };
 
 HWY_INLINE std::uint64_t Bits(DI di, MI m) {
@@ -574,6 +608,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     if ((!pattern || pattern->count == 2 || pattern->count == 4) && hn::Lanes(DI()) <= kBatch) {
       const int lanes = static_cast<int>(hn::Lanes(DI()));
       SmallBatch b;
+      ObjectCursor object;
       for (std::size_t next = 0; next < bin.size();) {
         b.count = static_cast<int>(std::min<std::size_t>(lanes, bin.size() - next));
         b.candidate = 0;
@@ -582,8 +617,8 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           std::uint32_t v[3] = {0, 0, 0};
           if (!(ref & kClippedBit)) {
             b.at[l] = reader.locate(ref);
-            const ObjectFrame& o = frame.objects[b.at[l].object];
-            const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[b.at[l].triangle];
+            object.at(frame, b.at[l].object);
+            const glm::uvec3 tri = object.o->vertex_base + object.triangles[b.at[l].triangle];
             v[0] = tri.x, v[1] = tri.y, v[2] = tri.z;
             b.candidate |= std::uint64_t(1) << l;
           }
@@ -606,13 +641,13 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
             draw(b.candidate & bit ? reader.read(b.at[l]) : reader.read(bin[next + l]));
             continue;
           }
-          const ObjectFrame& o = frame.objects[b.at[l].object];
-          const std::uint32_t material =
-              o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[b.at[l].triangle];
-          if (frame.materials[material].alpha != AlphaMode::opaque) {
+          object.at(frame, b.at[l].object);
+          const std::uint32_t material = object.material(b.at[l].triangle);
+          if (!object.opaque_material(frame, material)) {
             draw(reader.read(b.at[l]));
             continue;
           }
+          const ObjectFrame& o = *object.o;
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
           for (int s = 0; s < (pattern ? pattern->count : 1); ++s)
