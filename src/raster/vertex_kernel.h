@@ -32,7 +32,6 @@ HWY_INLINE void Lanes(const VertexBlock& b, const float* p, const float* n, Scre
                       float* world_n, int lit_offset) {
   const D d;
   const DI di;
-  const std::size_t N = hn::Lanes(d);
   V x, y, z, nx, ny, nz;
   hn::LoadInterleaved3(d, p, x, y, z);
   hn::LoadInterleaved3(d, n, nx, ny, nz);
@@ -59,14 +58,10 @@ HWY_INLINE void Lanes(const VertexBlock& b, const float* p, const float* n, Scre
   // outcode (ScreenVertex), z and 1/w zero.
   const auto X = hn::IfThenElse(hn::RebindMask(di, inside), hn::NearestInt(hn::Mul(wx, sub)), hn::Set(di, kOutsideX));
   const auto Y = hn::IfThenElse(hn::RebindMask(di, inside), hn::NearestInt(hn::IfThenElseZero(inside, hn::Mul(wy, sub))), code);
-  alignas(64) std::int32_t xs[16], ys[16];
-  alignas(64) float zs[16], ws[16];
-  hn::Store(X, di, xs);
-  hn::Store(Y, di, ys);
-  hn::Store(hn::IfThenElseZero(inside, wz), d, zs);
-  hn::Store(hn::IfThenElseZero(inside, inv_w), d, ws);
-  for (std::size_t i = 0; i < N; ++i)
-    screen[i] = {xs[i], ys[i], zs[i], ws[i]};
+  // ScreenVertex is x, y, z, 1/w in four 32-bit words: the lanes interleaved.
+  static_assert(sizeof(ScreenVertex) == 4 * sizeof(float));
+  hn::StoreInterleaved4(hn::BitCast(d, X), hn::BitCast(d, Y), hn::IfThenElseZero(inside, wz),
+                        hn::IfThenElseZero(inside, inv_w), d, reinterpret_cast<float*>(screen));
 
   const glm::mat4& m = *b.model;
   const V px = hn::Add(Row(d, m, 0, x, y, z), hn::Set(d, m[3][0]));
@@ -102,10 +97,10 @@ void Transform(const VertexBlock& b) {
   if (i == b.count) return;
   // The last, partial vector: run on padded copies, keep the valid lanes.
   const int rest = b.count - i;
-  alignas(64) float tp[16 * 3] = {}, tn[16 * 3] = {}, twp[16 * 3], twn[16 * 3];
+  alignas(64) float tp[16 * 3] = {}, tn[16 * 3] = {}, twp[16 * 3] = {}, twn[16 * 3] = {};
   for (int k = 0; k < 3 * rest; ++k) tp[k] = p[3 * i + k], tn[k] = n[3 * i + k];
   for (int k = rest; k < N; ++k) tn[3 * k + 2] = 1.0f;  // unit normals in the padding
-  ScreenVertex ts[16];
+  ScreenVertex ts[16] = {};  // written through a float pointer by Lanes()
   Lanes(b, tp, tn, ts, twp, twn, i);
   for (int k = 0; k < rest; ++k) {
     b.screen[i + k] = ts[k];
