@@ -8,24 +8,34 @@ namespace valgus::raster {
 void interpolate_phong_run_avx512(const PhongRun&, float*, float*, float*, float*, float*, float*);
 void interpolate_phong_run_avx2(const PhongRun&, float*, float*, float*, float*, float*, float*);
 void interpolate_phong_run_baseline(const PhongRun&, float*, float*, float*, float*, float*, float*);
+void normalize_normals_avx512(float*, float*, float*, std::size_t);
+void normalize_normals_avx2(float*, float*, float*, std::size_t);
+void normalize_normals_baseline(float*, float*, float*, std::size_t);
 
 namespace {
 
 using Copy = void (*)(const PhongRun&, float*, float*, float*, float*, float*, float*);
+using NormalizeCopy = void (*)(float*, float*, float*, std::size_t);
 
-Copy choose() {
+template <typename F>
+F choose(F avx512, F avx2, F baseline) {
   switch (shading::simd_level()) {
-    case shading::SimdLevel::avx512: return interpolate_phong_run_avx512;
-    case shading::SimdLevel::avx2: return interpolate_phong_run_avx2;
-    default: return interpolate_phong_run_baseline;
+    case shading::SimdLevel::avx512: return avx512;
+    case shading::SimdLevel::avx2: return avx2;
+    default: return baseline;
   }
 }
 
 }  // namespace
 
 void interpolate_phong_run(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
-  static const Copy copy = choose();
+  static const Copy copy = choose(interpolate_phong_run_avx512, interpolate_phong_run_avx2, interpolate_phong_run_baseline);
   copy(run, px, py, pz, nx, ny, nz);
+}
+
+void normalize_normals(float* nx, float* ny, float* nz, std::size_t count) {
+  static const NormalizeCopy copy = choose(normalize_normals_avx512, normalize_normals_avx2, normalize_normals_baseline);
+  copy(nx, ny, nz, count);
 }
 
 }  // namespace valgus::raster

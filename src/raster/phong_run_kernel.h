@@ -1,7 +1,8 @@
 // The Phong run kernel (phong_run.h), written once with Highway and compiled
 // once per instruction set by the phong_run_*.cpp files (with
 // -ffp-contract=off: each product and sum rounded on its own, as the scalar
-// code rounds them); VALGUS_PHONG_RUN_ENTRY names this copy's entry point.
+// code rounds them); VALGUS_PHONG_RUN_ENTRY and VALGUS_NORMALIZE_ENTRY name
+// this copy's entry points.
 // No include guard: each including file compiles it for its own target.
 #include <hwy/highway.h>
 
@@ -53,14 +54,23 @@ void InterpolateRun(const PhongRun& run, float* px, float* py, float* pz, float*
     hn::StoreU(Blend3(b[0], b[1], b[2], p[0].x, p[1].x, p[2].x), d, px + j);
     hn::StoreU(Blend3(b[0], b[1], b[2], p[0].y, p[1].y, p[2].y), d, py + j);
     hn::StoreU(Blend3(b[0], b[1], b[2], p[0].z, p[1].z, p[2].z), d, pz + j);
-    // glm::normalize: n * (1 / sqrt((x x + y y) + z z)).
-    const V x = Blend3(b[0], b[1], b[2], n[0].x, n[1].x, n[2].x);
-    const V y = Blend3(b[0], b[1], b[2], n[0].y, n[1].y, n[2].y);
-    const V z = Blend3(b[0], b[1], b[2], n[0].z, n[1].z, n[2].z);
-    const V inv_length = hn::Div(one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z))));
-    hn::StoreU(hn::Mul(x, inv_length), d, nx + j);
-    hn::StoreU(hn::Mul(y, inv_length), d, ny + j);
-    hn::StoreU(hn::Mul(z, inv_length), d, nz + j);
+    hn::StoreU(Blend3(b[0], b[1], b[2], n[0].x, n[1].x, n[2].x), d, nx + j);
+    hn::StoreU(Blend3(b[0], b[1], b[2], n[0].y, n[1].y, n[2].y), d, ny + j);
+    hn::StoreU(Blend3(b[0], b[1], b[2], n[0].z, n[1].z, n[2].z), d, nz + j);
+  }
+}
+
+// glm::normalize: n * (1 / sqrt((x x + y y) + z z)), over whole batches:
+// all lanes of the widest vector.
+void NormalizeNormals(float* nx, float* ny, float* nz, std::size_t count) {
+  const hn::ScalableTag<float> d;
+  const auto one = hn::Set(d, 1.0f);
+  for (std::size_t i = 0; i < count; i += hn::Lanes(d)) {
+    const auto x = hn::LoadU(d, nx + i), y = hn::LoadU(d, ny + i), z = hn::LoadU(d, nz + i);
+    const auto inv_length = hn::Div(one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z))));
+    hn::StoreU(hn::Mul(x, inv_length), d, nx + i);
+    hn::StoreU(hn::Mul(y, inv_length), d, ny + i);
+    hn::StoreU(hn::Mul(z, inv_length), d, nz + i);
   }
 }
 
@@ -74,6 +84,10 @@ void VALGUS_PHONG_RUN_ENTRY(const PhongRun& run, float* px, float* py, float* pz
     HWY_NAMESPACE::InterpolateRun<true>(run, px, py, pz, nx, ny, nz);
   else
     HWY_NAMESPACE::InterpolateRun<false>(run, px, py, pz, nx, ny, nz);
+}
+
+void VALGUS_NORMALIZE_ENTRY(float* nx, float* ny, float* nz, std::size_t count) {
+  HWY_NAMESPACE::NormalizeNormals(nx, ny, nz, count);
 }
 
 }  // namespace valgus::raster

@@ -29,22 +29,55 @@ namespace {
 
 // Where shaded pixels go: the float image as they are, or the 8-bit image
 // as sRGB codes (the background encoded once).
+// put() takes any pixel of the tile; put_covered() only one whose id names an
+// entry (tile-local index), which lets the 8-bit target find its spans from
+// the ids instead of tracking every pixel it is given.
 class FloatPixels {
  public:
-  FloatPixels(Image& image, const glm::vec3& background) : image_(image), background_(background) {}
+  FloatPixels(Image& image, const TileRect& rect, const glm::vec3& background)
+      : image_(image), rect_(rect), background_(background) {}
   void put(int x, int y, const glm::vec3& c) { image_.at(x, y) = c; }
+  void put_covered(int local, const glm::vec3& c) { put(rect_.x0 + local % kTileSize, rect_.y0 + local / kTileSize, c); }
   glm::vec3 get(int x, int y) const { return image_.at(x, y); }
   void put_background(int x, int y) { image_.at(x, y) = background_; }
 
  private:
   Image& image_;
+  TileRect rect_;
   glm::vec3 background_;
 };
+
+// Bit k set where ids[k] == id, for k < 16.
+std::uint32_t equal_ids16(const std::uint32_t* ids, std::uint32_t id) {
+  std::uint32_t same = 0;
+#if defined(__SSE2__)
+  const __m128i want = _mm_set1_epi32(static_cast<int>(id));
+  for (int k = 0; k < 16; k += 4) {
+    const __m128i four = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + k));
+    same |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(four, want)))) << k;
+  }
+#else
+  for (int k = 0; k < 16; ++k) same |= std::uint32_t(ids[k] == id) << k;
+#endif
+  return same;
+}
+
+// Bit x set where ids[x] is empty or x >= width, for a tile row.
+std::uint64_t empty_ids(const std::uint32_t* ids, int width) {
+  static_assert(kTileSize == 64);
+  std::uint64_t empty = width < 64 ? ~std::uint64_t(0) << width : 0;
+  for (int k = 0; k < kTileSize; k += 16)
+    empty |= std::uint64_t(equal_ids16(ids + k, TileBuffers::kEmpty)) << k;
+  return empty;
+}
 
 // Collects the tile's colours in its float buffer, then encodes them row by
 // row, SIMD-wide, into the 8-bit image. Only each row's span of shaded
 // pixels is encoded (background pixels inside it filled in first); the
-// background around it is copied as its code.
+// background around it is copied as its code. The span is that of the
+// row's covered ids joined with the pixels put() was given (blending and
+// stylisation also colour background pixels): tracking it per pixel for
+// every covered pixel cost a third of writing the lit colours back.
 class SrgbPixels {
  public:
   SrgbPixels(SrgbImage& image, TileBuffers& buf, const TileRect& rect, const glm::vec3& background)
@@ -62,6 +95,10 @@ class SrgbPixels {
     first_[ly] = std::min(first_[ly], lx);
     last_[ly] = std::max(last_[ly], lx);
   }
+  void put_covered(int local, const glm::vec3& c) {
+    float* p = color_ + 3 * local;
+    p[0] = c.x, p[1] = c.y, p[2] = c.z;
+  }
   glm::vec3 get(int x, int y) const {
     const float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
     return {p[0], p[1], p[2]};
@@ -70,7 +107,10 @@ class SrgbPixels {
   void finish() {
     for (int ly = 0; ly < rect_.height(); ++ly) {
       std::uint8_t* row = image_.rgb.data() + 3 * (static_cast<std::size_t>(rect_.y0 + ly) * image_.width + rect_.x0);
-      const int first = std::min(first_[ly], rect_.width()), last = last_[ly];
+      const std::uint64_t empty = empty_ids(ids_ + ly * kTileSize, rect_.width());
+      const int first_covered = std::countr_one(empty), last_covered = 63 - std::countl_one(empty);
+      const int first = std::min({first_[ly], first_covered, rect_.width()});
+      const int last = std::max(last_[ly], last_covered);
       fill_background(row, 0, first);
       if (last >= first) {
         float* colors = color_ + 3 * ly * kTileSize;
@@ -104,8 +144,9 @@ class SrgbPixels {
 class TileColors {
  public:
   TileColors(TileBuffers& buf, const TileRect& rect) : color_(buf.color), rect_(rect) {}
-  void put(int x, int y, const glm::vec3& c) {
-    float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+  void put(int x, int y, const glm::vec3& c) { put_covered((y - rect_.y0) * kTileSize + (x - rect_.x0), c); }
+  void put_covered(int local, const glm::vec3& c) {
+    float* p = color_ + 3 * local;
     p[0] = c.x, p[1] = c.y, p[2] = c.z;
   }
   glm::vec3 get(int x, int y) const {
@@ -153,11 +194,8 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
 
 // Writes a lit batch's colours to the pixels its points came from.
 template <typename Points, typename Pixels>
-void put_lit(Points& points, const TileRect& rect, Pixels& out) {
-  for (int i = 0; i < points.count; ++i) {
-    const int local = points.pixel[i];
-    out.put(rect.x0 + local % kTileSize, rect.y0 + local / kTileSize, {points.r[i], points.g[i], points.b[i]});
-  }
+void put_lit(Points& points, Pixels& out) {
+  for (int i = 0; i < points.count; ++i) out.put_covered(points.pixel[i], {points.r[i], points.g[i], points.b[i]});
   points.count = 0;
 }
 
@@ -168,17 +206,7 @@ void put_lit(Points& points, const TileRect& rect, Pixels& out) {
 int run_end(const std::uint32_t* ids, int x, int x1) {
   const std::uint32_t id = ids[x];
   for (int end = x + 1;;) {
-    std::uint32_t same = 0;
-#if defined(__SSE2__)
-    const __m128i want = _mm_set1_epi32(static_cast<int>(id));
-    for (int k = 0; k < 16; k += 4) {
-      const __m128i four = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ids + end + k));
-      same |= static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(four, want)))) << k;
-    }
-#else
-    for (int k = 0; k < 16; ++k) same |= std::uint32_t(ids[end + k] == id) << k;
-#endif
-    same &= (1u << std::min(x1 - end, 16)) - 1;  // the row's pixels only
+    const std::uint32_t same = equal_ids16(ids + end, id) & ((1u << std::min(x1 - end, 16)) - 1);  // the row's pixels only
     const int length = std::countr_one(same);
     end += length;
     if (length < 16) return end;
@@ -186,7 +214,8 @@ int run_end(const std::uint32_t* ids, int x, int x1) {
 }
 
 // Adds the Phong pixels x0 <= x < x1 of row y, all won by entry e, to the
-// batch: world position and unit normal for the whole run at once
+// batch: world position and normal for the whole run at once (made unit
+// length batch-wide by flush)
 // (phong_run.h: the entry's planes and vertices read once, the same bits as
 // barycentrics(), interpolate() and glm::normalize() per pixel).
 void add_phong_run(const Frame& frame, const TileEntry& e, const TileRect& rect, int x0, int x1, int y,
@@ -213,15 +242,16 @@ void add_phong_run(const Frame& frame, const TileEntry& e, const TileRect& rect,
 template <typename Pixels>
 void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
   if (points.count == 0) return;
+  normalize_normals(points.nx, points.ny, points.nz, static_cast<std::size_t>(points.count));
   light_batch(frame, points.material, points.batch(points.count), points);
-  put_lit(points, rect, out);
+  put_lit(points, out);
 }
 
 template <typename Pixels>
 void flush_textured(const Frame& frame, TexturedBatch& batch, const TileRect& rect, Pixels& out) {
   if (batch.count == 0) return;
   light_textured_batch(frame, batch);
-  put_lit(batch, rect, out);
+  put_lit(batch, out);
 }
 
 template <typename Pixels>
@@ -241,17 +271,18 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         continue;
       }
       const TileEntry& entry = buf.entries[ids[x]];
+      const int local = (y - rect.y0) * kTileSize + (x - rect.x0);
       if (entry.shading != ShadingMode::phong && frame.materials[entry.material].textured) {
-        out.put(x, y, textured_entry_color(frame, entry, x - rect.x0, y - rect.y0));
+        out.put_covered(local, textured_entry_color(frame, entry, x - rect.x0, y - rect.y0));
         continue;
       }
       if (entry.shading == ShadingMode::flat) {
-        out.put(x, y, entry.flat_color);
+        out.put_covered(local, entry.flat_color);
         continue;
       }
       if (entry.shading == ShadingMode::gouraud) {
         const glm::vec3 b = barycentrics(entry, x - rect.x0, y - rect.y0);
-        out.put(x, y, interpolate(entry.back_face ? frame.color_back : frame.color_front, entry.vertex, b));
+        out.put_covered(local, interpolate(entry.back_face ? frame.color_back : frame.color_front, entry.vertex, b));
         continue;
       }
       if (entry.material != phong.material) {
@@ -281,7 +312,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
 }  // namespace
 
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image) {
-  FloatPixels out(image, frame.background);
+  FloatPixels out(image, rect, frame.background);
   resolve(frame, buffers, rect, out);
 }
 

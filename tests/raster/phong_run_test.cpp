@@ -1,4 +1,4 @@
-// The Phong run kernel (raster/phong_run.h) gives, bit for bit, what one
+// The Phong run kernel (raster/phong_run.h) with normalize_normals gives, bit for bit, what one
 // barycentrics(), interpolate() and glm::normalize() per pixel give (those
 // are checked against a ray cast in interpolation_test.cpp): random planes,
 // clipped and unclipped entries, back faces, runs of 1 to 40 pixels and
@@ -47,6 +47,7 @@ TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
     const std::size_t cap = shading::round_up_to_batch(count);
     std::vector<float> px(cap), py(cap), pz(cap), nx(cap), ny(cap), nz(cap);
     interpolate_phong_run(run, px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data());
+    normalize_normals(nx.data(), ny.data(), nz.data(), count);
     for (int j = 0; j < count; ++j) {
       const glm::vec3 b = barycentrics(e, dx + j, dy);
       const glm::vec3 p = interpolate(positions, e.vertex, b);
@@ -64,6 +65,28 @@ TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
   EXPECT_GT(checked, 4000);
   EXPECT_GT(clipped, 50);
   EXPECT_GT(back, 50);
+}
+
+// Unit normals of vectors whose lengths are known: (3, 4, 0) k, (1, 2, 2) k
+// and (2, 3, 6) k have lengths 5 k, 3 k and 7 k; 37 of them, so that a last
+// partial vector is normalised too.
+TEST(PhongRun, NormalizeNormalsGivesTheUnitVectors) {
+  const float triples[3][3] = {{3, 4, 0}, {1, 2, 2}, {2, 3, 6}};
+  const float lengths[3] = {5, 3, 7};
+  const int count = 37;
+  const std::size_t cap = shading::round_up_to_batch(count);
+  std::vector<float> nx(cap, 1.0f), ny(cap, 1.0f), nz(cap, 1.0f);
+  for (int i = 0; i < count; ++i) {
+    const float k = 0.25f * float(1 + i);
+    nx[i] = triples[i % 3][0] * k, ny[i] = triples[i % 3][1] * k, nz[i] = triples[i % 3][2] * k;
+  }
+  normalize_normals(nx.data(), ny.data(), nz.data(), count);
+  for (int i = 0; i < count; ++i) {
+    const float* t = triples[i % 3];
+    EXPECT_NEAR(nx[i], t[0] / lengths[i % 3], 2e-7f) << i;
+    EXPECT_NEAR(ny[i], t[1] / lengths[i % 3], 2e-7f) << i;
+    EXPECT_NEAR(nz[i], t[2] / lengths[i % 3], 2e-7f) << i;
+  }
 }
 
 }  // namespace
