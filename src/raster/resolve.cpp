@@ -114,9 +114,12 @@ class SrgbPixels {
       fill_background(row, 0, first);
       if (last >= first) {
         float* colors = color_ + 3 * ly * kTileSize;
-        for (int lx = first; lx <= last; ++lx)
-          if (ids_[ly * kTileSize + lx] == TileBuffers::kEmpty)
-            colors[3 * lx] = background_.x, colors[3 * lx + 1] = background_.y, colors[3 * lx + 2] = background_.z;
+        // The empty pixels inside the span, from the row's mask.
+        for (std::uint64_t gaps = empty & (~std::uint64_t(0) << first) & (~std::uint64_t(0) >> (63 - last)); gaps;
+             gaps &= gaps - 1) {
+          const int lx = std::countr_zero(gaps);
+          colors[3 * lx] = background_.x, colors[3 * lx + 1] = background_.y, colors[3 * lx + 2] = background_.z;
+        }
         encode_srgb(colors + 3 * first, 3 * std::size_t(last - first + 1), row + 3 * first);
       }
       fill_background(row, std::max(first, last + 1), rect_.width());
