@@ -128,9 +128,28 @@ class SrgbPixels {
 
  private:
   // One copy of a row of background codes: storing 3 bytes a pixel one
-  // pixel at a time cost a fifth of resolving a mostly empty tile.
+  // pixel at a time cost a fifth of resolving a mostly empty tile. In
+  // fixed-size pieces, the last one overlapping the one before (the codes
+  // repeat every 3 bytes from the same start in both rows): GCC made the
+  // variable-length memcpy a `rep movsq`, whose start-up for copies under
+  // 200 bytes was a third of resolve_tile's samples on bunny-phong.
   void fill_background(std::uint8_t* row, int from, int to) const {
-    if (to > from) std::memcpy(row + 3 * from, background_row_, 3 * std::size_t(to - from));
+    if (to <= from) return;
+    std::uint8_t* out = row + 3 * from;
+    const std::uint8_t* codes = background_row_;
+    const std::size_t n = 3 * std::size_t(to - from);
+    if (n >= 16) {
+      for (std::size_t i = 0; i + 16 <= n; i += 16) std::memcpy(out + i, codes + i, 16);
+      std::memcpy(out + n - 16, codes + n - 16, 16);
+    } else if (n >= 8) {
+      std::memcpy(out, codes, 8);
+      std::memcpy(out + n - 8, codes + n - 8, 8);
+    } else if (n >= 4) {
+      std::memcpy(out, codes, 4);
+      std::memcpy(out + n - 4, codes + n - 4, 4);
+    } else {
+      std::memcpy(out, codes, 3);
+    }
   }
 
   SrgbImage& image_;
