@@ -34,5 +34,25 @@ TEST(RasterSrgbTarget, EqualsTheFloatImageEncoded) {
   }
 }
 
+// The background is copied into the 8-bit rows in pieces of 16, 8, 4 or 3
+// bytes: frames 1 ... 7 and 62 ... 70 pixels wide have rows (and partial
+// tiles) whose background runs are every length from 1 pixel on, each
+// against the float image encoded.
+TEST(RasterSrgbTarget, EveryBackgroundRunLength) {
+  Scene scene = load_scene(std::string(VALGUS_SOURCE_DIR) + "/examples/demo.json");
+  Renderer renderer({1});
+  for (int width = 1; width <= 70; width += width == 7 ? 55 : 1) {
+    scene.width = width;
+    scene.height = 40;
+    Image linear;
+    SrgbImage codes;
+    renderer.render(scene, linear, nullptr);
+    renderer.render(scene, codes, nullptr);
+    const SrgbImage expected = to_srgb(linear);
+    ASSERT_EQ(codes.rgb.size(), expected.rgb.size());
+    EXPECT_TRUE(codes.rgb == expected.rgb) << "width " << width;
+  }
+}
+
 }  // namespace
 }  // namespace valgus
