@@ -93,6 +93,9 @@ void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
   SampleBuffers& s = buf.samples;
   const int layers = gather_layers(buf, rect);
   const float per_sample = 1.0f / float(s.count);
+  // Once for all layers, before shading_entry copies entries (with their
+  // colour): shade_tile does not light them again.
+  light_flat_entries(frame, buf);
   if (frame.centroid)
     for (const MixedPixel& m : mixed(s)) buf.id[m.pixel] = shading_entry(frame, buf, m, 0);
   shade_tile(frame, buf, rect);

@@ -182,6 +182,8 @@ class TileColors {
   TileRect rect_;
 };
 
+}  // namespace
+
 // Flat shading: the lecture's constant shading, one geometric normal per
 // triangle, lit at its centroid (a back face, double-sided, with -n); lit
 // here for the triangles that won pixels, in SIMD batches like Phong pixels.
@@ -213,6 +215,8 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
   flush_flat();
   points.material = ~0u;
 }
+
+namespace {
 
 // Writes a lit batch's colours to the pixels its points came from.
 template <typename Points, typename Pixels>
@@ -278,9 +282,9 @@ void flush_textured(const Frame& frame, TexturedBatch& batch, const TileRect& re
 
 template <typename Pixels>
 void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels& out) {
-  light_flat_entries(frame, buf);
   PhongPoints& phong = buf.phong;
   phong.count = 0;
+  phong.material = ~0u;  // no batch yet, whatever the previous layer left
   bool textured = false;  // of phong.material, decided when the batch's material changes
   for (int y = rect.y0; y < rect.y1; ++y) {
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
@@ -334,6 +338,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
 }  // namespace
 
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image) {
+  light_flat_entries(frame, buffers);
   FloatPixels out(image, rect, frame.background);
   resolve(frame, buffers, rect, out);
 }
@@ -344,6 +349,7 @@ void shade_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect) 
 }
 
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, SrgbImage& image) {
+  light_flat_entries(frame, buffers);
   SrgbPixels out(image, buffers, rect, frame.background);
   resolve(frame, buffers, rect, out);
   out.finish();
