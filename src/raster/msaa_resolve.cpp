@@ -7,6 +7,7 @@
 #include "raster/srgb_rows.h"
 
 #include <algorithm>
+#include <cstring>
 #include <span>
 
 namespace valgus::raster {
@@ -23,7 +24,7 @@ std::span<const MixedPixel> mixed(const SampleBuffers& s) { return {s.mixed_pixe
 // triangles in sample order and their sample counts. Returns the largest
 // number of triangles in one pixel. Uniform pixels, nearly all of them, are
 // decided by whole-row comparisons of the planes (vectorised).
-int gather_layers(TileBuffers& buf, const TileRect& rect) {
+int gather_layers(TileBuffers& buf) {
   SampleBuffers& s = buf.samples;
   const std::uint32_t* id0 = s.id_plane(0);
   std::copy_n(id0, SampleBuffers::kPlane, buf.id);
@@ -40,10 +41,15 @@ int gather_layers(TileBuffers& buf, const TileRect& rect) {
     }
   }
   int layers = 1;
-  for (int ly = 0; ly < rect.height(); ++ly)
-    for (int lx = 0; lx < rect.width(); ++lx) {
-      const std::size_t p = std::size_t(ly) * kTileSize + lx;
-      if (!s.mixed[p]) continue;
+  // In pixel order, 8 flags a word: most pixels are not mixed (pixels
+  // outside the tile's rectangle have no triangle in any sample, so none
+  // is mixed).
+  for (std::size_t word = 0; word < SampleBuffers::kPlane; word += 8) {
+    std::uint64_t flags;
+    std::memcpy(&flags, mixed + word, 8);
+    if (flags == 0) continue;
+    for (std::size_t p = word; p < word + 8; ++p) {
+      if (!mixed[p]) continue;
       MixedPixel& m = s.mixed_pixels[s.mixed_count++];
       m.pixel = static_cast<std::uint16_t>(p);
       m.layers = 0, m.background = 0;
@@ -62,6 +68,7 @@ int gather_layers(TileBuffers& buf, const TileRect& rect) {
       buf.id[p] = m.id[0];  // a mixed pixel has at least one triangle
       layers = std::max<int>(layers, m.layers);
     }
+  }
   return layers;
 }
 
@@ -91,7 +98,7 @@ std::uint32_t shading_entry(const Frame& frame, TileBuffers& buf, const MixedPix
 // layer order, so every run gives the same floats.
 void resolve_sum(const Frame& frame, TileBuffers& buf, const TileRect& rect) {
   SampleBuffers& s = buf.samples;
-  const int layers = gather_layers(buf, rect);
+  const int layers = gather_layers(buf);
   const float per_sample = 1.0f / float(s.count);
   // Once for all layers, before shading_entry copies entries (with their
   // colour): shade_tile does not light them again.
