@@ -71,6 +71,27 @@ std::uint64_t empty_ids(const std::uint32_t* ids, int width) {
   return empty;
 }
 
+// The tile's colour buffer alone: what multisampling resolves from
+// (raster/msaa_resolve.cpp), background pixels left as they are.
+class TileColors {
+ public:
+  TileColors(TileBuffers& buf, const TileRect& rect) : color_(buf.color), rect_(rect) {}
+  void put(int x, int y, const glm::vec3& c) { put_covered((y - rect_.y0) * kTileSize + (x - rect_.x0), c); }
+  void put_covered(int local, const glm::vec3& c) {
+    float* p = color_ + 3 * local;
+    p[0] = c.x, p[1] = c.y, p[2] = c.z;
+  }
+  glm::vec3 get(int x, int y) const {
+    const float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
+    return {p[0], p[1], p[2]};
+  }
+  void put_background(int, int) {}
+
+ private:
+  float* color_;
+  TileRect rect_;
+};
+
 // Collects the tile's colours in its float buffer, then encodes them row by
 // row, SIMD-wide, into the 8-bit image. Only each row's span of shaded
 // pixels is encoded (background pixels inside it filled in first); the
@@ -81,7 +102,7 @@ std::uint64_t empty_ids(const std::uint32_t* ids, int width) {
 class SrgbPixels {
  public:
   SrgbPixels(SrgbImage& image, TileBuffers& buf, const TileRect& rect, const glm::vec3& background)
-      : image_(image), color_(buf.color), ids_(buf.id), rect_(rect), background_(background) {
+      : image_(image), tile_(buf, rect), color_(buf.color), ids_(buf.id), rect_(rect), background_(background) {
     const SrgbCodeTable& code = srgb_code_table();
     const std::uint8_t background_code[3] = {code(background.x), code(background.y), code(background.z)};
     for (int x = 0; x < kTileSize; ++x) std::copy_n(background_code, 3, background_row_ + 3 * x);
@@ -89,20 +110,13 @@ class SrgbPixels {
     std::fill_n(last_, kTileSize, -1);
   }
   void put(int x, int y, const glm::vec3& c) {
+    tile_.put(x, y, c);
     const int lx = x - rect_.x0, ly = y - rect_.y0;
-    float* p = color_ + 3 * (ly * kTileSize + lx);
-    p[0] = c.x, p[1] = c.y, p[2] = c.z;
     first_[ly] = std::min(first_[ly], lx);
     last_[ly] = std::max(last_[ly], lx);
   }
-  void put_covered(int local, const glm::vec3& c) {
-    float* p = color_ + 3 * local;
-    p[0] = c.x, p[1] = c.y, p[2] = c.z;
-  }
-  glm::vec3 get(int x, int y) const {
-    const float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
-    return {p[0], p[1], p[2]};
-  }
+  void put_covered(int local, const glm::vec3& c) { tile_.put_covered(local, c); }
+  glm::vec3 get(int x, int y) const { return tile_.get(x, y); }
   void put_background(int, int) {}  // see finish()
   void finish() {
     for (int ly = 0; ly < rect_.height(); ++ly) {
@@ -153,33 +167,13 @@ class SrgbPixels {
   }
 
   SrgbImage& image_;
+  TileColors tile_;
   float* color_;
   const std::uint32_t* ids_;
   TileRect rect_;
   glm::vec3 background_;
   std::uint8_t background_row_[3 * kTileSize];  // the background's sRGB code, kTileSize times
   int first_[kTileSize], last_[kTileSize];  // span of shaded pixels per row
-};
-
-// The tile's colour buffer alone: what multisampling resolves from
-// (raster/msaa_resolve.cpp), background pixels left as they are.
-class TileColors {
- public:
-  TileColors(TileBuffers& buf, const TileRect& rect) : color_(buf.color), rect_(rect) {}
-  void put(int x, int y, const glm::vec3& c) { put_covered((y - rect_.y0) * kTileSize + (x - rect_.x0), c); }
-  void put_covered(int local, const glm::vec3& c) {
-    float* p = color_ + 3 * local;
-    p[0] = c.x, p[1] = c.y, p[2] = c.z;
-  }
-  glm::vec3 get(int x, int y) const {
-    const float* p = color_ + 3 * ((y - rect_.y0) * kTileSize + (x - rect_.x0));
-    return {p[0], p[1], p[2]};
-  }
-  void put_background(int, int) {}
-
- private:
-  float* color_;
-  TileRect rect_;
 };
 
 }  // namespace
