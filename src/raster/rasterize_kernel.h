@@ -41,6 +41,7 @@ class BinReader {
     auto it = std::upper_bound(f.objects.begin(), f.objects.end(), chunk.first,
                                [](std::uint64_t t, const ObjectFrame& o) { return t < o.triangle_base; });
     object_ = static_cast<std::size_t>(it - f.objects.begin()) - 1;
+    bounds();
   }
 
   // Which object and mesh triangle an unclipped entry names.
@@ -49,8 +50,8 @@ class BinReader {
   };
   Located locate(std::uint32_t ref) {
     const std::uint64_t g = chunk_.first + ref;
-    while (object_ + 1 < f_.objects.size() && g >= f_.objects[object_ + 1].triangle_base) ++object_;
-    return {static_cast<std::uint32_t>(object_), static_cast<std::uint32_t>(g - f_.objects[object_].triangle_base)};
+    while (g >= next_base_) ++object_, bounds();
+    return {static_cast<std::uint32_t>(object_), static_cast<std::uint32_t>(g - base_)};
   }
 
   Corners read(std::uint32_t ref) {
@@ -94,9 +95,17 @@ class BinReader {
     return c;
   }
 
+  // The cursor object's first triangle and the next object's (one compare
+  // an entry while the entries stay in one object).
+  void bounds() {
+    base_ = f_.objects[object_].triangle_base;
+    next_base_ = object_ + 1 < f_.objects.size() ? f_.objects[object_ + 1].triangle_base : UINT64_MAX;
+  }
+
   const Frame& f_;
   const SetupChunk& chunk_;
   std::size_t object_;
+  std::uint64_t base_ = 0, next_base_ = 0;
 };
 
 struct Edge {
@@ -333,12 +342,86 @@ struct SmallBatch {
   std::uint64_t candidate = 0, fast = 0, back = 0;
 };
 
+// What the batch loop reads of an entry's object, looked up again only when
+// the object changes (a bin's entries of one object are consecutive).
+struct ObjectCursor {
+  std::uint32_t index = UINT32_MAX;
+  const ObjectFrame* o = nullptr;
+  const glm::uvec3* triangles = nullptr;
+  const std::uint32_t* triangle_material = nullptr;  // nullptr: o->material for every triangle
+  bool opaque = true;                                // o->material's, without per-triangle materials
+
+  void at(const Frame& f, std::uint32_t object) {
+    if (object == index) return;
+    index = object;
+    o = &f.objects[object];
+    triangles = o->mesh->triangles.data();
+    triangle_material = o->mesh->triangle_material.empty() ? nullptr : o->mesh->triangle_material.data();
+    opaque = f.materials[o->material].alpha == AlphaMode::opaque;
+  }
+  std::uint32_t material(std::uint32_t triangle) const {
+    return triangle_material ? triangle_material[triangle] : o->material;
+  }
+  bool opaque_material(const Frame& f, std::uint32_t material) const {
+    return triangle_material ? f.materials[material].alpha == AlphaMode::opaque : opaque;
+  }
+};
+
 HWY_INLINE std::uint64_t Bits(DI di, MI m) {
   std::uint8_t bytes[8] = {};
   hn::StoreMaskBits(di, m, bytes);
   std::uint64_t bits;
   std::memcpy(&bits, bytes, sizeof bits);
   return bits;
+}
+
+// The depth test of batch lane l's covered centres of sample s against that
+// sample's planes; returns whether any passed. The centres of one triangle
+// are distinct pixels, so testing a row's covered centres together is the
+// same as testing them one at a time (the same depths, the same LESS). A
+// box with few covered centres (most of a dense mesh's) is tested one by
+// one; the rows need masked loads and stores that cannot touch pixels
+// beyond the box (AVX2 and AVX-512), so the baseline target tests one by one.
+HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rect, float* depth, std::uint32_t* ids,
+                          std::uint32_t id) {
+  const std::uint64_t mask = b.covered[s][0][l] | std::uint64_t(b.covered[s][1][l]) << 32;
+  const int origin = (b.y0[s][l] - rect.y0) * kTileSize + (b.x0[s][l] - rect.x0);
+  bool won = false;
+  if (HWY_TARGET > HWY_AVX2 || std::popcount(mask) <= 3) {
+    for (std::uint64_t bits = mask; bits; bits &= bits - 1) {
+      const int q = std::countr_zero(bits);
+      const int index = origin + (q / kBatchBox) * kTileSize + q % kBatchBox;
+      if (b.z[s][q][l] < depth[index]) {
+        depth[index] = b.z[s][q][l];
+        ids[index] = id;
+        won = true;
+      }
+    }
+    return won;
+  }
+  const hn::CappedTag<float, kBatchBox> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  const int N = static_cast<int>(hn::Lanes(d));
+  const unsigned lane_bits = (1u << N) - 1;
+  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
+  const auto vid = hn::Set(du, id);
+  for (int j = 0; j < kBatchBox; ++j) {
+    const auto row = static_cast<unsigned>(mask >> (kBatchBox * j)) & 0xFFu;
+    for (int i = 0; row >> i; i += N) {
+      const auto in = static_cast<std::uint8_t>((row >> i) & lane_bits);
+      if (!in) continue;
+      const auto covered = hn::LoadMaskBits(d, &in);
+      float* z_plane = depth + origin + j * kTileSize + i;
+      const auto z = hn::GatherIndex(d, &b.z[s][kBatchBox * j + i][l], stride);
+      const auto nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, z_plane)));
+      if (hn::AllFalse(d, nearer)) continue;
+      hn::BlendedStore(z, nearer, d, z_plane);
+      hn::BlendedStore(vid, hn::RebindMask(du, nearer), du, ids + origin + j * kTileSize + i);
+      won = true;
+    }
+  }
+  return won;
 }
 
 // Lanes [0, b.count) with their vertex indices set and b.candidate marking
@@ -525,6 +608,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     if ((!pattern || pattern->count == 2 || pattern->count == 4) && hn::Lanes(DI()) <= kBatch) {
       const int lanes = static_cast<int>(hn::Lanes(DI()));
       SmallBatch b;
+      ObjectCursor object;
       for (std::size_t next = 0; next < bin.size();) {
         b.count = static_cast<int>(std::min<std::size_t>(lanes, bin.size() - next));
         b.candidate = 0;
@@ -533,8 +617,8 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           std::uint32_t v[3] = {0, 0, 0};
           if (!(ref & kClippedBit)) {
             b.at[l] = reader.locate(ref);
-            const ObjectFrame& o = frame.objects[b.at[l].object];
-            const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[b.at[l].triangle];
+            object.at(frame, b.at[l].object);
+            const glm::uvec3 tri = object.o->vertex_base + object.triangles[b.at[l].triangle];
             v[0] = tri.x, v[1] = tri.y, v[2] = tri.z;
             b.candidate |= std::uint64_t(1) << l;
           }
@@ -557,29 +641,18 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
             draw(b.candidate & bit ? reader.read(b.at[l]) : reader.read(bin[next + l]));
             continue;
           }
-          const ObjectFrame& o = frame.objects[b.at[l].object];
-          const std::uint32_t material =
-              o.mesh->triangle_material.empty() ? o.material : o.mesh->triangle_material[b.at[l].triangle];
-          if (frame.materials[material].alpha != AlphaMode::opaque) {
+          object.at(frame, b.at[l].object);
+          const std::uint32_t material = object.material(b.at[l].triangle);
+          if (!object.opaque_material(frame, material)) {
             draw(reader.read(b.at[l]));
             continue;
           }
+          const ObjectFrame& o = *object.o;
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (int s = 0; s < (pattern ? pattern->count : 1); ++s) {
-            float* depth = pattern ? buf.samples.depth_plane(s) : buf.depth;
-            std::uint32_t* ids = pattern ? buf.samples.id_plane(s) : buf.id;
-            const std::uint64_t mask = b.covered[s][0][l] | std::uint64_t(b.covered[s][1][l]) << 32;
-            for (std::uint64_t bits = mask; bits; bits &= bits - 1) {
-              const int q = std::countr_zero(bits);
-              const int index = (b.y0[s][l] + q / kBatchBox - rect.y0) * kTileSize + (b.x0[s][l] + q % kBatchBox - rect.x0);
-              if (b.z[s][q][l] < depth[index]) {
-                depth[index] = b.z[s][q][l];
-                ids[index] = id;
-                won = true;
-              }
-            }
-          }
+          for (int s = 0; s < (pattern ? pattern->count : 1); ++s)
+            won |= DepthTest(b, s, l, rect, pattern ? buf.samples.depth_plane(s) : buf.depth,
+                             pattern ? buf.samples.id_plane(s) : buf.id, id);
           if (!won) continue;
           const bool back = b.back & bit;
           TileEntry& e = buf.entries.emplace_back();
