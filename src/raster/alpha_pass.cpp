@@ -149,15 +149,16 @@ void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& re
   for (int k = 0; k < n; ++k) b_dy[k] = barycentrics(e, dx0 + k, dy + 1);
   const MaterialFrame& m = frame.materials[e.material];
   texture_inputs_run(frame, m, e.vertex, b, b_dy, n, batch.inputs + batch.count);
-  // Positions and front-side unit normals by the Phong run kernel (the
-  // scalar interpolate() and glm::normalize() bit for bit), the positions
-  // straight into the batch.
+  // Positions and front-side unit normals by the Phong run kernel and
+  // normalize_normals (the scalar interpolate() and glm::normalize() bit for
+  // bit), the positions straight into the batch.
   alignas(64) float nx[kTileSize + shading::kBatchAlign], ny[kTileSize + shading::kBatchAlign],
       nz[kTileSize + shading::kBatchAlign];
   const int first = batch.count;
   interpolate_phong_run({&e.planes, e.bary, frame.world_position.data(), frame.world_normal.data(), e.vertex, false,
                          dx0, dy, n},
                         batch.px + first, batch.py + first, batch.pz + first, nx, ny, nz);
+  normalize_normals(nx, ny, nz, static_cast<std::size_t>(n));
   const glm::vec3 g = frame.shadows ? geometric_normal(frame, e) : glm::vec3(0);  // read by shadow rays only
   for (int k = 0; k < n; ++k) {
     const int dx = dx0 + k;
