@@ -2,7 +2,8 @@
 // where a texel lands on screen for a quad viewed head-on (pixel_scene's
 // affine map), KHR_texture_transform's matrix applied to a pixel's UV, and a
 // textured sphere's pixels against the glTF BRDF evaluated in double with
-// the texel the pixel's exact UV falls in (sRGB decoded by the formula).
+// the texel the pixel's exact UV falls in (sRGB decoded by the formula); and
+// a uniform texture against the same constant colour untextured.
 #include "raster/pixel_scene.h"
 #include "raster/sphere_scene.h"
 #include "texture/texture_test_util.h"
@@ -180,6 +181,39 @@ TEST(TextureRender, TexturedSphereAgainstTheBrdfByHand) {
       ++checked;
     }
   EXPECT_GT(checked, 150);
+}
+
+// A baseColor texture whose texels all hold one code is the material with
+// that code's decoded colour as its factor: the textured sphere (maps
+// sampled and combined in lanes, per-point materials) must light every
+// pixel as the untextured one (one material for the batch), to float
+// rounding. (This catches a textured normal that is interpolated but not
+// made unit length: on this sphere that is off by about 1e-4.)
+TEST(TextureRender, UniformTextureLightsAsItsColour) {
+  using namespace testing;
+  DecodedImage uniform;
+  uniform.width = uniform.height = 4, uniform.channels = 4;
+  for (int k = 0; k < 16; ++k) uniform.samples.insert(uniform.samples.end(), {200, 120, 40, 255});
+  Material textured;
+  textured.model = ReflectionModel::gltf_pbr;
+  textured.ambient = glm::vec3(0);
+  textured.metallic = 0.3f, textured.roughness = 0.6f;
+  textured.textures[TextureSlot::base_color].index = 0;
+  Material plain = textured;
+  plain.textures[TextureSlot::base_color].index = -1;
+  plain.base_color = {srgb_code_to_linear(200, 255), srgb_code_to_linear(120, 255), srgb_code_to_linear(40, 255)};
+  Scene a = sphere_scene(textured);
+  a.textures.push_back(make_texture(uniform, TextureEncoding::srgb, Sampler{}, "uniform"));
+  const Image got = render(a, {1}), want = render(sphere_scene(plain), {1});
+  int lit = 0;
+  for (int y = 0; y < kSphereImage; ++y)
+    for (int x = 0; x < kSphereImage; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const float w = want.at(x, y)[c];
+        EXPECT_NEAR(got.at(x, y)[c], w, 1e-5f * w + 1e-7f) << x << "," << y << " channel " << c;
+        lit += w > 0.01f;
+      }
+  EXPECT_GT(lit, 3000);
 }
 
 }  // namespace
