@@ -184,9 +184,10 @@ class Checker {
     bool is_unsigned_index;
   };
 
-  // The glTF extensions valgus reads (assimp maps them and so do we).
+  // The glTF extensions valgus reads (assimp maps some, gltf_textures.cpp
+  // and this file read the others).
   static bool supported(const std::string& name) {
-    return name == "KHR_lights_punctual" || name == "KHR_materials_emissive_strength";
+    return name == "KHR_lights_punctual" || name == "KHR_materials_emissive_strength" || name == "KHR_texture_transform";
   }
 
   // glTF 2.0 §3.12: a loader must refuse a file whose required extension it
@@ -195,7 +196,7 @@ class Checker {
   void check_extensions() const {
     for (const json::Node& e : array("extensionsRequired"))
       if (!supported(e.string()))
-        e.fail(e.string() + " is required by the file but not supported (valgus supports KHR_lights_punctual, KHR_materials_emissive_strength)");
+        e.fail(e.string() + " is required by the file but not supported (valgus supports KHR_lights_punctual, KHR_materials_emissive_strength, KHR_texture_transform)");
     for (const json::Node& e : array("extensionsUsed"))
       if (!supported(e.string())) std::fprintf(stderr, "valgus: %s: ignoring %s\n", path_.c_str(), e.string().c_str());
   }

@@ -69,6 +69,7 @@ json quad_gltf(std::string& bin) {
   append(bin, std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
   json doc;
   doc["asset"] = {{"version", "2.0"}};
+  doc["extensionsUsed"] = {"KHR_texture_transform"};  // glTF 2.0 §3.12: every extension the file uses
   doc["buffers"] = json::array({{{"byteLength", bin.size()}}});
   const auto view = [&](std::size_t offset, std::size_t length) {
     return json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}};
@@ -205,6 +206,20 @@ TEST(SceneTextures, JoinFileTexturesOffsetsTheIndices) {
   ASSERT_EQ(refs.size(), 1u);
   EXPECT_GE(refs[0][TextureSlot::base_color].index, 5);
   EXPECT_EQ(scene.textures[refs[0][TextureSlot::normal].index].encoding, TextureEncoding::linear);
+}
+
+// A file may require KHR_texture_transform (the Khronos SheenChair does): it
+// loads, with the transform read, instead of being refused as unsupported.
+TEST(SceneTextures, GltfRequiringTextureTransformLoads) {
+  test::TempDir dir;
+  std::string bin;
+  json doc = quad_gltf(bin);
+  doc["extensionsRequired"] = {"KHR_texture_transform"};
+  const MeshFile f = read_mesh_file(write_quad(dir, doc, bin));
+  ASSERT_EQ(f.material_textures.size(), 1u);
+  const TextureRef& base = f.material_textures[0][TextureSlot::base_color];
+  EXPECT_EQ(base.transform.offset, glm::vec2(0.5f, 0.25f));
+  EXPECT_EQ(base.transform.scale, glm::vec2(2, 3));
 }
 
 TEST(SceneTextures, GltfTextureErrors) {
