@@ -47,13 +47,20 @@ void compare(ReflectionModel model, float shininess, LightFalloff falloff = Ligh
   const glm::vec3 eye(0.1f, -0.2f, 2);
   illuminate_batch(model, s, lights, eye,
                    {px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data(), r.data(), g.data(), b.data(), n});
+  // The two compute cos_spec in different orders (and, depending on the
+  // build's flags, with or without fused multiply-adds), so their bases may
+  // differ by an ulp or two; x^e turns a relative difference d of the base
+  // into e d. Hence 2 ulp (2 * 2^-24 relative) times the exponent, on top of
+  // the 2e-6 that the diffuse term, the attenuation and the spot's
+  // exponent 7 leave.
+  const float tolerance = 2e-6f + 2 * shininess * 0x1p-24f;
   int lit_by_spot = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec3 p(px[i], py[i], pz[i]), normal(nx[i], ny[i], nz[i]);
     const glm::vec3 want = illuminate(model, s, lights, p, normal, glm::normalize(eye - p));
-    EXPECT_NEAR(r[i], want.x, 2e-6f * (1 + want.x)) << i;
-    EXPECT_NEAR(g[i], want.y, 2e-6f * (1 + want.y)) << i;
-    EXPECT_NEAR(b[i], want.z, 2e-6f * (1 + want.z)) << i;
+    EXPECT_NEAR(r[i], want.x, tolerance * (1 + want.x)) << i;
+    EXPECT_NEAR(g[i], want.y, tolerance * (1 + want.y)) << i;
+    EXPECT_NEAR(b[i], want.z, tolerance * (1 + want.z)) << i;
     lit_by_spot += incidence(lights[2], p).scale > 0;
   }
   EXPECT_GT(lit_by_spot, 50);  // the cone edge is inside the sample
@@ -61,8 +68,9 @@ void compare(ReflectionModel model, float shininess, LightFalloff falloff = Ligh
 
 TEST(ShadingBatch, PhongMatchesScalar) { compare(ReflectionModel::phong, 32); }
 // Whole exponents are raised by products (whole_power.h), others by exp(e log x).
-// (Much larger exponents amplify the ulp by which the two compute cos_spec
-// beyond compare()'s tolerance: the closed-form test below covers them.)
+// (compare()'s tolerance grows with the exponent, as the ulp by which the two
+// compute cos_spec does; the closed-form test below checks the products
+// themselves up to e = 1024.)
 TEST(ShadingBatch, WholeShininessMatchesScalar) {
   compare(ReflectionModel::phong, 40);
   compare(ReflectionModel::blinn_phong, 128);
