@@ -54,7 +54,7 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 
 # The library: one folder per stage of the data flow (docs/design.md).
-# Leaves (color, geometry, shading, image, texture) never include raster, trace, scene or app;
+# Leaves (color, geometry, shading, image, texture, io, memory) never include raster, trace, scene or app;
 # raster and trace never include each other.
 file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/color/*.cpp
@@ -62,6 +62,7 @@ file(GLOB VALGUS_SOURCES CONFIGURE_DEPENDS
   src/shading/*.cpp
   src/image/*.cpp
   src/texture/*.cpp
+  src/memory/*.cpp
   src/io/*.cpp
   src/scene/*.cpp
   src/raster/*.cpp

@@ -11,6 +11,7 @@
 #include "raster/resolve.h"
 #include "raster/supersample.h"
 #include "raster/tile.h"
+#include "memory/huge_pages.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -21,6 +22,11 @@
 namespace valgus {
 
 using namespace raster;
+
+namespace {
+const std::vector<glm::vec3>& pixels(const Image& image) { return image.pixels; }
+const std::vector<std::uint8_t>& pixels(const SrgbImage& image) { return image.rgb; }
+}  // namespace
 
 struct Renderer::Impl {
   RenderOptions options;
@@ -67,7 +73,11 @@ Renderer::~Renderer() = default;
 // supersampling's finer one: the same aspect, so the same projection).
 template <typename Target>
 void Renderer::Impl::render_view(const Scene& scene, int width, int height, Target& target) {
-  if (target.width != width || target.height != height) target = Target(width, height);
+  if (target.width != width || target.height != height) {
+    target = Target(width, height);
+    // Each tile writes 64 rows of it, 64 pages apart on ordinary pages.
+    memory::use_huge_pages(pixels(target));
+  }
   const TileGrid grid = TileGrid::of(width, height);
   View view = camera_view(scene, options.shadows);
   view.width = width, view.height = height;

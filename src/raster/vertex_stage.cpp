@@ -3,6 +3,7 @@
 #include "raster/clip.h"
 #include "raster/transform.h"
 #include "raster/vertex_block.h"
+#include "memory/huge_pages.h"
 #include "raster/shadowed_lighting.h"
 #include "shading/batch.h"
 #include "shading/textured_surface.h"
@@ -67,19 +68,19 @@ void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
   place(ShadingMode::gouraud);
   bool double_sided = false;
   for (const MaterialFrame& m : frame.materials) double_sided |= m.double_sided;
-  frame.screen.resize(vertices);
-  frame.world_position.resize(view.depth_only ? 0 : stylised ? vertices : flat_end);
-  frame.world_normal.resize(phong_end);
+  memory::resize_on_huge_pages(frame.screen, vertices);
+  memory::resize_on_huge_pages(frame.world_position, view.depth_only ? 0 : stylised ? vertices : flat_end);
+  memory::resize_on_huge_pages(frame.world_normal, phong_end);
   const std::uint32_t gouraud = vertices - flat_end;
   frame.color_front.first = frame.color_back.first = flat_end;
-  frame.color_front.values.resize(gouraud);
-  frame.color_back.values.resize(double_sided ? gouraud : 0);
+  memory::resize_on_huge_pages(frame.color_front.values, gouraud);
+  memory::resize_on_huge_pages(frame.color_back.values, double_sided ? gouraud : 0);
   // A depth map reads UVs only for its alpha tests.
   const std::size_t textured_vertices = (view.depth_only ? alpha_tested : textured) ? vertices : 0;
-  frame.uv0.resize(textured_vertices);
-  frame.uv1.resize(textured_vertices);
-  frame.world_tangent.resize(textured_vertices);
-  frame.vertex_color.resize(textured_vertices);
+  memory::resize_on_huge_pages(frame.uv0, textured_vertices);
+  memory::resize_on_huge_pages(frame.uv1, textured_vertices);
+  memory::resize_on_huge_pages(frame.world_tangent, textured_vertices);
+  memory::resize_on_huge_pages(frame.vertex_color, textured_vertices);
 }
 
 namespace {

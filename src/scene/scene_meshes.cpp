@@ -1,6 +1,7 @@
 #include "scene/scene_meshes.h"
 
 #include "geometry/weld.h"
+#include "memory/huge_pages.h"
 
 #include <utility>
 
@@ -41,6 +42,10 @@ Mesh scene_mesh(MeshFile file, const NormalRecipe& normals, const MaterialPlacem
       mesh.triangle_material.push_back(m == kNoFileMaterial ? placement->fallback : placement->first + m);
     }
   }
+  // The rasterizer reads triangles and vertices in tile order, out of mesh order.
+  memory::use_huge_pages(mesh.triangles);
+  memory::use_huge_pages(mesh.positions);
+  memory::use_huge_pages(mesh.normals);
   return mesh;
 }
 

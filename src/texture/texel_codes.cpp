@@ -1,14 +1,12 @@
 #include "texture/texel_codes.h"
 
 #include "image/srgb_code.h"
+#include "memory/huge_pages.h"
 
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace valgus {
 namespace {
@@ -33,12 +31,7 @@ unsigned linear_code(float v) {
 std::vector<std::uint32_t> code_storage(std::size_t count) {
   std::vector<std::uint32_t> codes;
   codes.reserve(count);  // allocated, not yet touched
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(codes.data()) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(codes.data() + count)) & ~(kHuge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
+  memory::advise_huge_pages(codes.data(), count * sizeof(std::uint32_t));
   codes.resize(count);
   return codes;
 }
