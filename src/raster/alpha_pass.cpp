@@ -2,6 +2,7 @@
 
 #include "raster/phong_run.h"
 #include "raster/textured_pixel.h"
+#include "raster/tile_interpolate.h"
 
 #include <vector>
 
@@ -29,6 +30,7 @@ glm::vec4 base_color(const Frame& frame, const TileEntry& e, int dx, int dy) {
 void alpha_triangle(const Frame& frame, const RasterCorners& t, TileEntry entry, const TileRect& rect,
                     TileBuffers& buf) {
   set_planes(t, rect, entry.planes);
+  if (entry.shading == ShadingMode::gouraud) set_color_planes(frame, entry);
   const auto id = static_cast<std::uint32_t>(buf.entries.size());
   buf.entries.push_back(entry);
   const MaterialFrame& material = frame.materials[entry.material];
@@ -51,6 +53,7 @@ void alpha_triangle(const Frame& frame, const RasterCorners& t, TileEntry entry,
 void masked_samples(const Frame& frame, const RasterCorners& t, TileEntry entry, const TileRect& rect,
                     const SamplePattern& pattern, TileBuffers& buf) {
   set_planes(t, rect, entry.planes);
+  if (entry.shading == ShadingMode::gouraud) set_color_planes(frame, entry);
   const auto id = static_cast<std::uint32_t>(buf.entries.size());
   buf.entries.push_back(entry);
   const Material& material = *frame.materials[entry.material].material;
@@ -134,9 +137,7 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
     return shade_textured_pixel(frame, frame.materials[e.material], e.vertex, b, barycentrics(e, dx + 1, dy),
                                 barycentrics(e, dx, dy + 1), p, n, e.back_face);
   }
-  const glm::vec3 lit = e.shading == ShadingMode::flat
-                            ? e.flat_color
-                            : interpolate(e.back_face ? frame.color_back : frame.color_front, e.vertex, b);
+  const glm::vec3 lit = e.shading == ShadingMode::flat ? e.flat_color : gouraud_color(e, dx, dy);
   const glm::vec4 base = base_color(frame, e, dx, dy);
   return {lit * glm::vec3(base), base.w};
 }

@@ -87,7 +87,7 @@ std::uint32_t shading_entry(const Frame& frame, TileBuffers& buf, const MixedPix
     if (m.samples[layer] >> k & 1) sx += window_offset(pattern, k).x, sy += window_offset(pattern, k).y;
   const float ox = float(sx) / (16.0f * m.hits[layer]), oy = float(sy) / (16.0f * m.hits[layer]);
   TileEntry moved = buf.entries[id];
-  for (int k = 0; k < 3; ++k) moved.planes.c[k] += moved.planes.gx[k] * ox + moved.planes.gy[k] * oy;
+  move_planes(moved, ox, oy);
   buf.entries.push_back(moved);
   return static_cast<std::uint32_t>(buf.entries.size() - 1);
 }

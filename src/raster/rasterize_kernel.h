@@ -14,6 +14,7 @@
 #include "raster/edge_kernel.h"
 #include "raster/sample_pattern.h"
 #include "raster/tile.h"
+#include "raster/tile_interpolate.h"
 #include "raster/transform.h"
 
 #include <algorithm>
@@ -339,7 +340,9 @@ struct SmallBatch {
   alignas(64) float z[kBatchSamples][kBatchBox * kBatchBox][kBatch];
   alignas(64) std::uint32_t covered[kBatchSamples][2][kBatch];
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
-  std::uint64_t candidate = 0, fast = 0, back = 0;
+  // Gouraud lanes: their entries' colour planes (TileEntry::color, r g b Q).
+  alignas(64) float color_c[4][kBatch], color_gx[4][kBatch], color_gy[4][kBatch];
+  std::uint64_t candidate = 0, fast = 0, back = 0, gouraud = 0;
 };
 
 // What the batch loop reads of an entry's object, looked up again only when
@@ -422,6 +425,50 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rec
     }
   }
   return won;
+}
+
+// set_color_planes() for the batch's Gouraud lanes: the planes put back in
+// the order of the vertices they interpolate from (a back face's raster
+// vertices 1 and 2 are its vertices 2 and 1), each vertex's colour gathered
+// (a double-sided back face's from color_back), then the same sums in the
+// same order.
+template <class V>
+HWY_INLINE void GouraudPlanes(const Frame& f, DI di, MI back, const V (&c)[3], const V (&gx)[3], const V (&gy)[3],
+                              SmallBatch& b) {
+  const hn::RebindToFloat<DI> df;
+  std::uint8_t bytes[8];
+  std::memcpy(bytes, &b.gouraud, sizeof bytes);
+  const MI gouraud = hn::LoadMaskBits(di, bytes);
+  const MI front_lanes = hn::AndNot(back, gouraud), back_lanes = hn::And(back, gouraud);
+  const bool any_back = !hn::AllFalse(di, back_lanes);
+  const auto fback = hn::RebindMask(df, back);
+  const V qc[3] = {c[0], hn::IfThenElse(fback, c[2], c[1]), hn::IfThenElse(fback, c[1], c[2])};
+  const V qx[3] = {gx[0], hn::IfThenElse(fback, gx[2], gx[1]), hn::IfThenElse(fback, gx[1], gx[2])};
+  const V qy[3] = {gy[0], hn::IfThenElse(fback, gy[2], gy[1]), hn::IfThenElse(fback, gy[1], gy[2])};
+  const float* front_rgb = &f.color_front.values[0].x;
+  const float* back_rgb = any_back ? &f.color_back.values[0].x : front_rgb;
+  const VI first = hn::Set(di, static_cast<std::int32_t>(f.color_front.first)), three = hn::Set(di, 3);
+  V color[3][3];  // [vertex][channel]
+  for (int k = 0; k < 3; ++k) {
+    const VI offset = hn::Mul(hn::Sub(hn::Load(di, b.vertex[k]), first), three);
+    const VI at_front = hn::IfThenElseZero(front_lanes, offset), at_back = hn::IfThenElseZero(back_lanes, offset);
+    for (int i = 0; i < 3; ++i) {
+      color[k][i] = hn::GatherIndex(df, front_rgb + i, at_front);
+      if (any_back)
+        color[k][i] = hn::IfThenElse(hn::RebindMask(df, back_lanes), hn::GatherIndex(df, back_rgb + i, at_back), color[k][i]);
+    }
+  }
+  const auto mix = [&](const V (&q)[3], int i) {
+    return hn::Add(hn::Add(hn::Mul(q[0], color[0][i]), hn::Mul(q[1], color[1][i])), hn::Mul(q[2], color[2][i]));
+  };
+  for (int i = 0; i < 3; ++i) {
+    hn::Store(mix(qc, i), df, b.color_c[i]);
+    hn::Store(mix(qx, i), df, b.color_gx[i]);
+    hn::Store(mix(qy, i), df, b.color_gy[i]);
+  }
+  hn::Store(hn::Add(hn::Add(qc[0], qc[1]), qc[2]), df, b.color_c[3]);
+  hn::Store(hn::Add(hn::Add(qx[0], qx[1]), qx[2]), df, b.color_gx[3]);
+  hn::Store(hn::Add(hn::Add(qy[0], qy[1]), qy[2]), df, b.color_gy[3]);
 }
 
 // Lanes [0, b.count) with their vertex indices set and b.candidate marking
@@ -520,11 +567,16 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
     }
   }
   const auto dz1 = hn::Combine(df, dz1h[1], dz1h[0]), dz2 = hn::Combine(df, dz2h[1], dz2h[0]);
+  hn::Vec<decltype(df)> plane_c[3], plane_gx[3], plane_gy[3];
   for (int k = 0; k < 3; ++k) {
-    hn::Store(hn::Combine(df, ch[k][1], ch[k][0]), df, b.c[k]);
-    hn::Store(hn::Combine(df, gxh[k][1], gxh[k][0]), df, b.gx[k]);
-    hn::Store(hn::Combine(df, gyh[k][1], gyh[k][0]), df, b.gy[k]);
+    plane_c[k] = hn::Combine(df, ch[k][1], ch[k][0]);
+    plane_gx[k] = hn::Combine(df, gxh[k][1], gxh[k][0]);
+    plane_gy[k] = hn::Combine(df, gyh[k][1], gyh[k][0]);
+    hn::Store(plane_c[k], df, b.c[k]);
+    hn::Store(plane_gx[k], df, b.gx[k]);
+    hn::Store(plane_gy[k], df, b.gy[k]);
   }
+  if (b.gouraud & b.fast) GouraudPlanes(f, di, back, plane_c, plane_gx, plane_gy, b);
   for (int s = 0; s < samples; ++s) {
     hn::Store(bx0[s], di, b.x0[s]);
     hn::Store(by0[s], di, b.y0[s]);
@@ -584,7 +636,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
     // Multisampled frames alpha-test MASK per pixel (docs/shading.md, "Alpha").
     if (const AlphaMode alpha = frame.materials[material].alpha; alpha != AlphaMode::opaque) {
-      const TileEntry entry{o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0)};
+      const TileEntry entry{o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0), {}};
       if (pattern && alpha == AlphaMode::mask)
         masked_samples(frame, t, entry, rect, *pattern, buf);
       else
@@ -598,7 +650,8 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
                 : !rasterize(t, id, rect, buf.depth, buf.id, &planes))
       return;
     TileEntry& e = buf.entries.emplace_back();
-    e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0)};
+    e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0), {}};
+    if (o.shading == ShadingMode::gouraud) set_color_planes(frame, e);
   };
   for (const SetupChunk& chunk : chunks) {
     const std::vector<std::uint32_t>& bin = chunk.bins[tile];
@@ -612,6 +665,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
       for (std::size_t next = 0; next < bin.size();) {
         b.count = static_cast<int>(std::min<std::size_t>(lanes, bin.size() - next));
         b.candidate = 0;
+        b.gouraud = 0;
         for (int l = 0; l < b.count; ++l) {
           const std::uint32_t ref = bin[next + l];
           std::uint32_t v[3] = {0, 0, 0};
@@ -621,6 +675,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
             const glm::uvec3 tri = object.o->vertex_base + object.triangles[b.at[l].triangle];
             v[0] = tri.x, v[1] = tri.y, v[2] = tri.z;
             b.candidate |= std::uint64_t(1) << l;
+            if (object.o->shading == ShadingMode::gouraud) b.gouraud |= std::uint64_t(1) << l;
           }
           for (int k = 0; k < 3; ++k) b.vertex[k][l] = static_cast<std::int32_t>(v[k]);
         }
@@ -668,6 +723,12 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           }
           e.bary = nullptr;
           e.flat_color = glm::vec3(0);
+          if (b.gouraud & bit)
+            for (int k = 0; k < 4; ++k) {
+              e.color.c[k] = b.color_c[k][l];
+              e.color.gx[k] = b.color_gx[k][l];
+              e.color.gy[k] = b.color_gy[k][l];
+            }
         }
         next += static_cast<std::size_t>(b.count);
       }

@@ -301,8 +301,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         continue;
       }
       if (entry.shading == ShadingMode::gouraud) {
-        const glm::vec3 b = barycentrics(entry, x - rect.x0, y - rect.y0);
-        out.put_covered(local, interpolate(entry.back_face ? frame.color_back : frame.color_front, entry.vertex, b));
+        out.put_covered(local, gouraud_color(entry, x - rect.x0, y - rect.y0));
         continue;
       }
       if (entry.material != phong.material) {

@@ -41,8 +41,7 @@ void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uin
   const auto zero = hn::Zero(d);
   const auto below_one = hn::Set(d, 0x1.fffffep-1f);  // every value >= 1 has code 255
   const auto one = hn::Set(di, 1);
-  std::size_t i = 0;
-  for (; i + N <= n; i += N) {
+  const auto encode = [&](std::size_t i) {
     auto x = hn::LoadU(d, in + i);
     x = hn::Min(hn::IfThenElse(hn::Gt(x, zero), x, zero), below_one);  // NaN and negatives to 0
     const auto range = hn::ShiftRight<SrgbCodeTable::kShift>(hn::BitCast(di, x));
@@ -50,8 +49,16 @@ void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uin
     Entries(di, table.ranges(), range, code, next);
     code = hn::Add(code, hn::IfThenElseZero(hn::RebindMask(di, hn::Ge(x, hn::BitCast(d, next))), one));
     hn::StoreU(hn::DemoteTo(d8, code), d8, out + i);
+  };
+  if (n < N) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = table(in[i]);
+    return;
   }
-  for (; i < n; ++i) out[i] = table(in[i]);
+  for (std::size_t i = 0; i + N <= n; i += N) encode(i);
+  // The last N values again, overlapping the vector before (the same codes
+  // rewritten): a tile row's span is a few dozen values, and a scalar tail
+  // of up to N - 1 table lookups cost as much as the vectors before it.
+  if (n % N) encode(n - N);
 }
 
 }  // namespace valgus::raster::HWY_NAMESPACE

@@ -24,6 +24,18 @@ struct BaryPlanes {
   float c[3], gx[3], gy[3];
 };
 
+// Gouraud shading's colour over the tile: C = sum_k b_k C_k with b_k = q_k / Q
+// and Q = q0 + q1 + q2, so Q C = sum_k q_k C_k is affine in window space like
+// the q_k. Planes of (Q r, Q g, Q b, Q), set by the rasterizer when it makes
+// the entry (set_color_planes in tile_interpolate.h, or lane-wise for small
+// triangles), where it has just read the triangle's vertices: a pixel then
+// evaluates four planes and divides, instead of three planes, the
+// barycentrics and three vertex colours read through the entry's vertex
+// indices from frame-wide arrays (cache misses in tile order).
+struct ColorPlanes {
+  float c[4], gx[4], gy[4];
+};
+
 // What shading needs of a triangle that won pixels of the tile, gathered once
 // so that the per-pixel loop makes no dependent lookups.
 struct TileEntry {
@@ -34,7 +46,15 @@ struct TileEntry {
   const ClipBary* bary;     // nullptr if not clipped
   BaryPlanes planes;
   glm::vec3 flat_color;     // flat shading: the triangle's one colour, lit by resolve_tile
+  ColorPlanes color;        // Gouraud shading
 };
+
+// Moves every plane of the entry by (ox, oy) pixels: the pixel centre then
+// evaluates what (dx + ox, dy + oy) did (multisampling's centroid).
+inline void move_planes(TileEntry& e, float ox, float oy) {
+  for (int k = 0; k < 3; ++k) e.planes.c[k] += e.planes.gx[k] * ox + e.planes.gy[k] * oy;
+  for (int k = 0; k < 4; ++k) e.color.c[k] += e.color.gx[k] * ox + e.color.gy[k] * oy;
+}
 
 // A triangle as the rasterizer walks it: snapped window-space vertices in
 // raster order (positive area).

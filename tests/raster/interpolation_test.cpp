@@ -162,5 +162,30 @@ TEST(RasterInterpolation, DoubleSidedBackFaceInterpolatesItsOwnVertices) {
   check_against_ray_cast(back, v, theta, &dummy);
 }
 
+TEST(RasterInterpolation, SmallTrianglesFrontAndBack) {
+  // Triangles a few pixels across take the rasterizer's small-triangle
+  // batch, which sets the Gouraud colour planes lane-wise (including a
+  // double-sided back face's, whose raster vertices 1 and 2 swap): the same
+  // ray-cast check, every pixel of each, seen from the front and the back.
+  int covered = 0;
+  for (int i = 0; i < 8; ++i) {
+    const double cx = -0.9 + 0.25 * i, cy = 0.5 - 0.13 * i, z = -2.0 - 0.1 * i, r = 0.14 + 0.03 * (i % 3);
+    const glm::dvec3 v[3] = {{cx - r, cy - 0.7 * r, z}, {cx + r, cy - 0.9 * r, z - 0.3 * r}, {cx + 0.2 * r, cy + r, z + 0.2 * r}};
+    const double theta[3] = {0.1 * i, 1.2 - 0.1 * i, 0.6};
+    const Scene front = gouraud_triangle(v, theta, {0, 0, 0});
+    int n = 0;
+    check_against_ray_cast(front, v, theta, &n);
+    covered += n;
+    Scene back = front;
+    std::swap(back.meshes[0].triangles[0].y, back.meshes[0].triangles[0].z);
+    for (glm::vec3& normal : back.meshes[0].normals) normal = -normal;
+    const glm::dvec3 w[3] = {v[0], v[2], v[1]};
+    const double phi[3] = {theta[0], theta[2], theta[1]};
+    check_against_ray_cast(back, w, phi, &n);
+    covered += n;
+  }
+  EXPECT_GT(covered, 150);  // the checks saw pixels, not only edges
+}
+
 }  // namespace
 }  // namespace valgus
