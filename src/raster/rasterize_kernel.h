@@ -370,6 +370,57 @@ struct ObjectCursor {
   }
 };
 
+// Software prefetch ahead of the batch loop, in two stages (docs/performance.md,
+// row 51): the entries two batches ahead have their triangles' vertex indices
+// fetched, and those one batch ahead (whose indices are then in cache) their
+// window vertices and what their pixels will read in the resolve (Gouraud
+// colours, Phong positions and normals, flat positions). A tile's entries
+// name triangles all over the mesh and frame arrays, and this machine's
+// memory latency (~180 ns) is what the batch otherwise waits for. Each stage
+// walks the bin with its own reader and object cursor.
+class Lookahead {
+ public:
+  Lookahead(const Frame& f, const SetupChunk& chunk) : f_(f), indices_(f, chunk), vertices_(f, chunk) {}
+
+  void indices(const std::vector<std::uint32_t>& bin, std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
+      if (bin[i] & kClippedBit) continue;
+      const BinReader::Located at = indices_.locate(bin[i]);
+      index_object_.at(f_, at.object);
+      __builtin_prefetch(index_object_.triangles + at.triangle);
+    }
+  }
+
+  // Only inside the array: a depth-only frame, for one, has no positions.
+  template <typename T>
+  static void prefetch(const std::vector<T>& v, std::uint32_t i) {
+    if (i < v.size()) __builtin_prefetch(v.data() + i);
+  }
+
+  void vertices(const std::vector<std::uint32_t>& bin, std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
+      if (bin[i] & kClippedBit) continue;
+      const BinReader::Located at = vertices_.locate(bin[i]);
+      vertex_object_.at(f_, at.object);
+      const ObjectFrame& o = *vertex_object_.o;
+      const glm::uvec3 tri = o.vertex_base + vertex_object_.triangles[at.triangle];
+      for (int k = 0; k < 3; ++k) {
+        prefetch(f_.screen, tri[k]);
+        switch (o.shading) {
+          case ShadingMode::gouraud: prefetch(f_.color_front.values, tri[k] - f_.color_front.first); break;
+          case ShadingMode::phong: prefetch(f_.world_normal, tri[k]); [[fallthrough]];
+          case ShadingMode::flat: prefetch(f_.world_position, tri[k]); break;
+        }
+      }
+    }
+  }
+
+ private:
+  const Frame& f_;
+  BinReader indices_, vertices_;
+  ObjectCursor index_object_, vertex_object_;
+};
+
 HWY_INLINE std::uint64_t Bits(DI di, MI m) {
   std::uint8_t bytes[8] = {};
   hn::StoreMaskBits(di, m, bytes);
@@ -662,7 +713,12 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
       const int lanes = static_cast<int>(hn::Lanes(DI()));
       SmallBatch b;
       ObjectCursor object;
+      Lookahead ahead(frame, chunk);
+      ahead.indices(bin, 0, 2 * lanes);
+      ahead.vertices(bin, 0, lanes);
       for (std::size_t next = 0; next < bin.size();) {
+        ahead.indices(bin, next + 2 * lanes, next + 3 * lanes);
+        ahead.vertices(bin, next + lanes, next + 2 * lanes);
         b.count = static_cast<int>(std::min<std::size_t>(lanes, bin.size() - next));
         b.candidate = 0;
         b.gouraud = 0;
