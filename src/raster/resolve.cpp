@@ -40,6 +40,7 @@ class FloatPixels {
   void put_covered(int local, const glm::vec3& c) { put(rect_.x0 + local % kTileSize, rect_.y0 + local / kTileSize, c); }
   glm::vec3 get(int x, int y) const { return image_.at(x, y); }
   void put_background(int x, int y) { image_.at(x, y) = background_; }
+  void start_row(int) {}
 
  private:
   Image& image_;
@@ -86,6 +87,7 @@ class TileColors {
     return {p[0], p[1], p[2]};
   }
   void put_background(int, int) {}
+  void start_row(int) {}
 
  private:
   float* color_;
@@ -106,8 +108,6 @@ class SrgbPixels {
     const SrgbCodeTable& code = srgb_code_table();
     const std::uint8_t background_code[3] = {code(background.x), code(background.y), code(background.z)};
     for (int x = 0; x < kTileSize; ++x) std::copy_n(background_code, 3, background_row_ + 3 * x);
-    std::fill_n(first_, kTileSize, kTileSize);
-    std::fill_n(last_, kTileSize, -1);
   }
   void put(int x, int y, const glm::vec3& c) {
     tile_.put(x, y, c);
@@ -118,6 +118,21 @@ class SrgbPixels {
   void put_covered(int local, const glm::vec3& c) { tile_.put_covered(local, c); }
   glm::vec3 get(int x, int y) const { return tile_.get(x, y); }
   void put_background(int, int) {}  // see finish()
+  // The tile's part of image row y is written by finish(), after the whole
+  // tile is shaded: fetched now, so that finish()'s stores do not wait for
+  // each line to be read first (a tile row is 3 cache lines of a 5.6 KB
+  // image row: too short a stream for the hardware prefetcher; a read
+  // prefetch gives the line exclusive, so the store needs no second request;
+  // a write prefetch needs PRFCHW, beyond the baseline x86-64 this file is
+  // built for).
+  void start_row(int y) {
+    first_[y - rect_.y0] = kTileSize;
+    last_[y - rect_.y0] = -1;
+    const std::uint8_t* row = image_.rgb.data() + 3 * (static_cast<std::size_t>(y) * image_.width + rect_.x0);
+    const std::size_t bytes = 3 * static_cast<std::size_t>(rect_.width());
+    for (std::size_t i = 0; i < bytes; i += 64) __builtin_prefetch(row + i);
+    __builtin_prefetch(row + bytes - 1);
+  }
   void finish() {
     for (int ly = 0; ly < rect_.height(); ++ly) {
       std::uint8_t* row = image_.rgb.data() + 3 * (static_cast<std::size_t>(rect_.y0 + ly) * image_.width + rect_.x0);
@@ -281,6 +296,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
   phong.material = ~0u;  // no batch yet, whatever the previous layer left
   bool textured = false;  // of phong.material, decided when the batch's material changes
   for (int y = rect.y0; y < rect.y1; ++y) {
+    out.start_row(y);
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
     for (int x = rect.x0; x < rect.x1; ++x) {
       if (ids[x] == TileBuffers::kEmpty) {
