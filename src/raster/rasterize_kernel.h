@@ -687,7 +687,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
     // Multisampled frames alpha-test MASK per pixel (docs/shading.md, "Alpha").
     if (const AlphaMode alpha = frame.materials[material].alpha; alpha != AlphaMode::opaque) {
-      const TileEntry entry{o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0), {}};
+      const TileEntry entry{o.shading, t.back_face, false, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0), {}};
       if (pattern && alpha == AlphaMode::mask)
         masked_samples(frame, t, entry, rect, *pattern, buf);
       else
@@ -701,8 +701,10 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
                 : !rasterize(t, id, rect, buf.depth, buf.id, &planes))
       return;
     TileEntry& e = buf.entries.emplace_back();
-    e = {o.shading, t.back_face, material, {tri.x, tri.y, tri.z}, t.bary, planes, glm::vec3(0), {}};
-    if (o.shading == ShadingMode::gouraud) set_color_planes(frame, e);
+    const bool gouraud = o.shading == ShadingMode::gouraud;
+    e = {o.shading, t.back_face, gouraud && !frame.materials[material].textured, material, {tri.x, tri.y, tri.z},
+         t.bary, planes, glm::vec3(0), {}};
+    if (gouraud) set_color_planes(frame, e);
   };
   for (const SetupChunk& chunk : chunks) {
     const std::vector<std::uint32_t>& bin = chunk.bins[tile];
@@ -769,6 +771,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           TileEntry& e = buf.entries.emplace_back();
           e.shading = o.shading;
           e.back_face = back;
+          e.plain_gouraud = (b.gouraud & bit) && !frame.materials[material].textured;
           e.material = material;
           for (int k = 0; k < 3; ++k) {
             e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);

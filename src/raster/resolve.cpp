@@ -9,6 +9,7 @@
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
 #include "raster/alpha_pass.h"
+#include "raster/gouraud_group.h"
 #include "raster/phong_run.h"
 #include "raster/textured_pixel.h"
 #include "raster/stylise.h"
@@ -41,6 +42,8 @@ class FloatPixels {
   glm::vec3 get(int x, int y) const { return image_.at(x, y); }
   void put_background(int x, int y) { image_.at(x, y) = background_; }
   void start_row(int) {}
+  // Background pixels are written as such: no row of scratch colours.
+  float* scratch_row(int) { return nullptr; }
 
  private:
   Image& image_;
@@ -88,6 +91,9 @@ class TileColors {
   }
   void put_background(int, int) {}
   void start_row(int) {}
+  // Row y's colours, 3 floats a pixel from the tile's first column: any
+  // value may be written to an empty pixel (nothing reads it).
+  float* scratch_row(int y) { return color_ + 3 * (y - rect_.y0) * kTileSize; }
 
  private:
   float* color_;
@@ -118,6 +124,7 @@ class SrgbPixels {
   void put_covered(int local, const glm::vec3& c) { tile_.put_covered(local, c); }
   glm::vec3 get(int x, int y) const { return tile_.get(x, y); }
   void put_background(int, int) {}  // see finish()
+  float* scratch_row(int y) { return tile_.scratch_row(y); }  // finish() colours empty pixels itself
   // The tile's part of image row y is written by finish(), after the whole
   // tile is shaded: fetched now, so that finish()'s stores do not wait for
   // each line to be read first (a tile row is 3 cache lines of a 5.6 KB
@@ -298,7 +305,15 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
   for (int y = rect.y0; y < rect.y1; ++y) {
     out.start_row(y);
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
+    float* scratch = out.scratch_row(y);
     for (int x = rect.x0; x < rect.x1; ++x) {
+      // Sixteen pixels at a time where they are all background or plain
+      // Gouraud (gouraud_group.h): the same colours as one at a time below.
+      if (const int lx = x - rect.x0; scratch && lx % 16 == 0 && !buf.entries.empty() &&
+                                      gouraud_group(buf.entries.data(), ids + x, lx, y - rect.y0, scratch + 3 * lx)) {
+        x += 15;
+        continue;
+      }
       if (ids[x] == TileBuffers::kEmpty) {
         // The background up to the next surface pixel, found 16 ids at a time.
         const int end = run_end(ids, x, rect.x1);

@@ -41,6 +41,7 @@ struct ColorPlanes {
 struct TileEntry {
   ShadingMode shading;
   bool back_face;
+  bool plain_gouraud;  // Gouraud with an untextured material: gouraud_group.h may colour it
   std::uint32_t material;
   std::uint32_t vertex[3];  // frame vertex indices of the original triangle
   const ClipBary* bary;     // nullptr if not clipped
