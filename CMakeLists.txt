@@ -104,18 +104,18 @@ set_source_files_properties(src/shading/batch_avx2.cpp src/raster/vertex_block_a
 # the scalar glm arithmetic does.
 # The Phong run kernel too: its positions and normals are the scalar
 # barycentrics(), interpolate() and glm::normalize() bit for bit; the Gouraud
-# group kernel gouraud_color()'s colours. And the
+# group kernel (color_group) gouraud_color()'s colours. And the
 # lanes texture sampler: the scalar sampler's values bit for bit.
 set_source_files_properties(src/raster/rasterize_baseline.cpp src/raster/shadow_lookup_baseline.cpp
-  src/raster/phong_run_baseline.cpp src/raster/gouraud_group_baseline.cpp src/texture/sample_lanes_baseline.cpp
+  src/raster/phong_run_baseline.cpp src/raster/color_group_baseline.cpp src/texture/sample_lanes_baseline.cpp
   src/shading/textured_lanes_baseline.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(src/raster/rasterize_avx2.cpp src/raster/shadow_lookup_avx2.cpp
-  src/raster/phong_run_avx2.cpp src/raster/gouraud_group_avx2.cpp src/texture/sample_lanes_avx2.cpp
+  src/raster/phong_run_avx2.cpp src/raster/color_group_avx2.cpp src/texture/sample_lanes_avx2.cpp
   src/shading/textured_lanes_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-ffp-contract=off")
 set_source_files_properties(src/raster/rasterize_avx512.cpp src/raster/shadow_lookup_avx512.cpp
-  src/raster/phong_run_avx512.cpp src/raster/gouraud_group_avx512.cpp src/texture/sample_lanes_avx512.cpp
+  src/raster/phong_run_avx512.cpp src/raster/color_group_avx512.cpp src/texture/sample_lanes_avx512.cpp
   src/shading/textured_lanes_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${VALGUS_AVX2_FLAGS};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-ffp-contract=off")
 set_source_files_properties(src/shading/batch_avx512.cpp src/raster/vertex_block_avx512.cpp src/raster/srgb_rows_avx512.cpp

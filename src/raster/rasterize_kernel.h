@@ -771,7 +771,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           TileEntry& e = buf.entries.emplace_back();
           e.shading = o.shading;
           e.back_face = back;
-          e.plain_gouraud = (b.gouraud & bit) && !frame.materials[material].textured;
+          e.plain_color = (b.gouraud & bit) && !frame.materials[material].textured;
           e.material = material;
           for (int k = 0; k < 3; ++k) {
             e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);

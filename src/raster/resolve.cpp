@@ -9,7 +9,7 @@
 #include "image/srgb_code.h"
 #include "raster/srgb_rows.h"
 #include "raster/alpha_pass.h"
-#include "raster/gouraud_group.h"
+#include "raster/color_group.h"
 #include "raster/phong_run.h"
 #include "raster/textured_pixel.h"
 #include "raster/stylise.h"
@@ -209,8 +209,15 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
   const auto flush_flat = [&] {
     if (points.count == 0) return;
     light_batch(frame, points.material, points.batch(points.count), points);
-    for (int i = 0; i < points.count; ++i)
-      buf.entries[buf.flat_entry[i]].flat_color = {points.r[i], points.g[i], points.b[i]};
+    const bool plain = !frame.materials[points.material].textured;
+    for (int i = 0; i < points.count; ++i) {
+      TileEntry& e = buf.entries[buf.flat_entry[i]];
+      e.flat_color = {points.r[i], points.g[i], points.b[i]};
+      // The colour as planes too (constant: (c + 0 fx + 0 fy) / 1 is c
+      // exactly), so that color_group.h colours flat pixels with Gouraud's.
+      e.color = {{e.flat_color.x, e.flat_color.y, e.flat_color.z, 1.0f}, {}, {}};
+      e.plain_color = plain;
+    }
     points.count = 0;
   };
   for (std::uint32_t k = 0; k < buf.entries.size(); ++k) {
@@ -308,9 +315,10 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
     float* scratch = out.scratch_row(y);
     for (int x = rect.x0; x < rect.x1; ++x) {
       // Sixteen pixels at a time where they are all background or plain
-      // Gouraud (gouraud_group.h): the same colours as one at a time below.
+      // Gouraud or flat (color_group.h): the same colours as one at a time
+      // below.
       if (const int lx = x - rect.x0; scratch && lx % 16 == 0 && !buf.entries.empty() &&
-                                      gouraud_group(buf.entries.data(), ids + x, lx, y - rect.y0, scratch + 3 * lx)) {
+                                      color_group(buf.entries.data(), ids + x, lx, y - rect.y0, scratch + 3 * lx)) {
         x += 15;
         continue;
       }

@@ -41,13 +41,15 @@ struct ColorPlanes {
 struct TileEntry {
   ShadingMode shading;
   bool back_face;
-  bool plain_gouraud;  // Gouraud with an untextured material: gouraud_group.h may colour it
+  // Its pixels' colour is `color` alone (Gouraud, or flat once lit), the
+  // material untextured: color_group.h may colour them.
+  bool plain_color;
   std::uint32_t material;
   std::uint32_t vertex[3];  // frame vertex indices of the original triangle
   const ClipBary* bary;     // nullptr if not clipped
   BaryPlanes planes;
   glm::vec3 flat_color;     // flat shading: the triangle's one colour, lit by resolve_tile
-  ColorPlanes color;        // Gouraud shading
+  ColorPlanes color;        // Gouraud shading; flat once lit (constant planes of flat_color)
 };
 
 // Moves every plane of the entry by (ox, oy) pixels: the pixel centre then

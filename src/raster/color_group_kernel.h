@@ -1,11 +1,11 @@
-// The Gouraud group kernel (gouraud_group.h), written once with Highway and
-// compiled once per instruction set by the gouraud_group_*.cpp files (with
-// -ffp-contract=off, as gouraud_color() rounds); VALGUS_GOURAUD_GROUP_ENTRY
+// The colour group kernel (color_group.h), written once with Highway and
+// compiled once per instruction set by the color_group_*.cpp files (with
+// -ffp-contract=off, as gouraud_color() rounds); VALGUS_COLOR_GROUP_ENTRY
 // names this copy's entry point.
 // No include guard: each including file compiles it for its own target.
 #include <hwy/highway.h>
 
-#include "raster/gouraud_group.h"
+#include "raster/color_group.h"
 
 #include <cstddef>
 
@@ -15,18 +15,18 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 constexpr int kGroup = 16;
 constexpr std::int32_t kEntryWords = sizeof(TileEntry) / 4;
-static_assert(sizeof(TileEntry) % 4 == 0 && offsetof(TileEntry, plain_gouraud) % 4 == 1);
+static_assert(sizeof(TileEntry) % 4 == 0 && offsetof(TileEntry, plain_color) % 4 == 1);
 
-bool GouraudGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
+bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
   const hn::CappedTag<float, kGroup> d;
   const hn::RebindToSigned<decltype(d)> di;
   const hn::RebindToUnsigned<decltype(d)> du;
   const int N = static_cast<int>(hn::Lanes(d));
   const auto* words = reinterpret_cast<const std::int32_t*>(entries);
   const auto* floats = reinterpret_cast<const float*>(entries);
-  // The word holding plain_gouraud (its second byte; the others are
+  // The word holding plain_color (its second byte; the others are
   // back_face and padding).
-  const std::int32_t* kind_word = words + offsetof(TileEntry, plain_gouraud) / 4;
+  const std::int32_t* kind_word = words + offsetof(TileEntry, plain_color) / 4;
   const float* plane = floats + offsetof(TileEntry, color) / 4;
   constexpr int kC = offsetof(ColorPlanes, c) / 4, kGx = offsetof(ColorPlanes, gx) / 4, kGy = offsetof(ColorPlanes, gy) / 4;
   const auto empty_id = hn::Set(du, TileBuffers::kEmpty);
@@ -60,8 +60,8 @@ HWY_AFTER_NAMESPACE();
 
 namespace valgus::raster {
 
-bool VALGUS_GOURAUD_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
-  return HWY_NAMESPACE::GouraudGroup(entries, ids, lx, ly, rgb);
+bool VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
+  return HWY_NAMESPACE::ColorGroup(entries, ids, lx, ly, rgb);
 }
 
 }  // namespace valgus::raster

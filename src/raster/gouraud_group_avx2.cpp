@@ -1,3 +1,0 @@
-// The Gouraud group kernel for one instruction set; CMake gives this file its flags.
-#define VALGUS_GOURAUD_GROUP_ENTRY gouraud_group_avx2
-#include "raster/gouraud_group_kernel.h"
