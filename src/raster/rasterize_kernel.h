@@ -396,6 +396,11 @@ class Lookahead {
   static void prefetch(const std::vector<T>& v, std::uint32_t i) {
     if (i < v.size()) __builtin_prefetch(v.data() + i);
   }
+  // What only the resolve reads, after the whole tile is rasterized: into L2.
+  template <typename T>
+  static void prefetch_l2(const std::vector<T>& v, std::uint32_t i) {
+    if (i < v.size()) __builtin_prefetch(v.data() + i, 0, 2);
+  }
 
   void vertices(const std::vector<std::uint32_t>& bin, std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
@@ -408,8 +413,8 @@ class Lookahead {
         prefetch(f_.screen, tri[k]);
         switch (o.shading) {
           case ShadingMode::gouraud: prefetch(f_.color_front.values, tri[k] - f_.color_front.first); break;
-          case ShadingMode::phong: prefetch(f_.world_normal, tri[k]); [[fallthrough]];
-          case ShadingMode::flat: prefetch(f_.world_position, tri[k]); break;
+          case ShadingMode::phong: prefetch_l2(f_.world_normal, tri[k]); [[fallthrough]];
+          case ShadingMode::flat: prefetch_l2(f_.world_position, tri[k]); break;
         }
       }
     }
