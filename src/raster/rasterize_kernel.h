@@ -181,6 +181,28 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
       hn::StoreMaskBits(di, covered, bytes);
       std::uint64_t bits;
       std::memcpy(&bits, bytes, sizeof bits);
+#if HWY_TARGET <= HWY_AVX2
+      // A row of the block at a time, as DepthTest does: the covered
+      // centres of one row are distinct pixels, so testing them together
+      // is testing them one by one (masked loads and stores touch no pixel
+      // outside the box).
+      const hn::CappedTag<float, kWide> dr;
+      const hn::RebindToUnsigned<decltype(dr)> dru;
+      for (int r = 0; r < rows; ++r) {
+        const auto in = static_cast<std::uint8_t>((bits >> (r * kWide)) & ((1u << kWide) - 1));
+        const auto in_hi = static_cast<std::uint8_t>(kWide > 8 ? (bits >> (r * kWide + 8)) & 0xFFu : 0);
+        if (!in && !in_hi) continue;
+        const std::uint8_t row_bits[2] = {in, in_hi};
+        const auto row_covered = hn::LoadMaskBits(dr, row_bits);
+        const int index = (y + r - rect.y0) * kTileSize + (x0 - rect.x0);
+        const auto zr = hn::LoadU(dr, zs + r * kWide);
+        const auto nearer = hn::And(row_covered, hn::Lt(zr, hn::MaskedLoad(row_covered, dr, depth + index)));
+        if (hn::AllFalse(dr, nearer)) continue;
+        hn::BlendedStore(zr, nearer, dr, depth + index);
+        hn::BlendedStore(hn::Set(dru, id), hn::RebindMask(dru, nearer), dru, ids + index);
+        won = true;
+      }
+#else
       for (; bits; bits &= bits - 1) {
         const int j = std::countr_zero(bits);
         const int index = (y + (j >> kLog2) - rect.y0) * kTileSize + (x0 + (j & (kWide - 1)) - rect.x0);
@@ -190,6 +212,7 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
           won = true;
         }
       }
+#endif
     }
     for (int k = 0; k < 3; ++k) w[k] = hn::Add(w[k], hn::Set(di, static_cast<std::int32_t>(e[k].step_y * rows)));
   }
