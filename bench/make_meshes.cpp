@@ -4,6 +4,7 @@
 //
 //   make_meshes torus TRIANGLES OUT.ply   bumpy torus, about TRIANGLES triangles
 //   make_meshes grid TRIANGLES OUT.ply    displaced 2:1 grid facing +z
+//   make_meshes sphere TRIANGLES OUT.ply  unit UV sphere, about TRIANGLES triangles
 //   make_meshes quad OUT.ply              flat square [-1,1]^2 facing +z
 //   make_meshes many-objects-scene        the 1000-object scene on stdout
 //
@@ -64,6 +65,27 @@ Triangles make_torus(long triangles) {
   }
   // d/dtheta x d/dphi points outwards, so (i,j),(i+1,j),(i+1,j+1) is CCW outside.
   add_lattice_faces(mesh, nu, nv, true, true);
+  return mesh;
+}
+
+// Unit UV sphere about the origin, poles on the z axis: nu meridians and nv
+// rings of vertices from pole to pole (nu copies of each pole, so the cells
+// touching a pole are a triangle and a degenerate one that setup culls);
+// 2*nu*(nv-1) triangles with nu = 2*(nv-1) (cells about square at the equator).
+Triangles make_sphere(long triangles) {
+  const int rings = std::max(2, static_cast<int>(std::lround(std::sqrt(triangles / 4.0))));
+  const int nv = rings + 1, nu = 2 * rings;
+  Triangles mesh;
+  mesh.positions.reserve(static_cast<size_t>(nu) * nv);
+  for (int j = 0; j < nv; ++j) {
+    const float theta = kPi * j / rings;  // from the -z pole
+    for (int i = 0; i < nu; ++i) {
+      const float phi = 2 * kPi * i / nu;
+      mesh.positions.push_back({std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta)});
+    }
+  }
+  // d/dphi x d/dtheta = sin(theta) p points outwards: (i,j),(i+1,j),(i+1,j+1) is CCW outside.
+  add_lattice_faces(mesh, nu, nv, true, false);
   return mesh;
 }
 
@@ -169,7 +191,8 @@ void print_many_objects_scene() {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: make_meshes torus TRIANGLES OUT.ply | grid TRIANGLES OUT.ply | quad OUT.ply"
+               "usage: make_meshes torus TRIANGLES OUT.ply | grid TRIANGLES OUT.ply | sphere TRIANGLES OUT.ply"
+               " | quad OUT.ply"
                " | many-objects-scene\n");
   return 2;
 }
@@ -179,10 +202,12 @@ int usage() {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.size() == 3 && (args[0] == "torus" || args[0] == "grid")) {
+    if (args.size() == 3 && (args[0] == "torus" || args[0] == "grid" || args[0] == "sphere")) {
       const long triangles = std::atol(args[1].c_str());
       if (triangles < 2 || triangles > 100'000'000) return usage();
-      write_ply(args[2], args[0] == "torus" ? make_torus(triangles) : make_grid(triangles, 0.03f, 1.0f, 0.5f));
+      write_ply(args[2], args[0] == "torus"    ? make_torus(triangles)
+                         : args[0] == "sphere" ? make_sphere(triangles)
+                                               : make_grid(triangles, 0.03f, 1.0f, 0.5f));
     } else if (args.size() == 2 && args[0] == "quad") {
       write_ply(args[1], make_grid(2, 0, 1, 1));
     } else if (args.size() == 1 && args[0] == "many-objects-scene") {

@@ -21,7 +21,8 @@ ROUNDS=${BENCH_ROUNDS:-3}
 SCALING=${BENCH_SCALING:-1}
 MESHES=$BUILD/bench-meshes  # generated, never committed
 OUT=$BUILD/bench-out        # images and logs of this run
-SCENES=(bunny-phong dense-gouraud overdraw-phong tiny-triangles many-objects sphere-grid damaged-helmet)
+SCENES=(bunny-phong dense-gouraud overdraw-phong tiny-triangles many-objects sphere-grid damaged-helmet
+        big-sphere-gouraud big-sphere-phong)
 TRIANGLE_STEPS=(10000 30000 100000 300000 1000000 2000000 4000000)
 RESOLUTIONS=(640x480 1280x720 1920x1080 2560x1440 3840x2160)
 require_tools "$GL_REFERENCE" "$COMPARE" "$MAKE_MESHES"
@@ -37,6 +38,7 @@ mesh() {  # mesh FILE GENERATOR-ARGS...
 }
 mesh quad.ply quad
 mesh grid-2000000.ply grid 2000000
+mesh sphere-131072.ply sphere 131072
 for n in 196 484 784 "${TRIANGLE_STEPS[@]}"; do mesh "torus-$n.ply" torus "$n"; done
 # The committed scenes name their generated meshes generated/...: point that
 # at this build's meshes.
