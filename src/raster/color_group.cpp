@@ -5,12 +5,12 @@
 
 namespace valgus::raster {
 
-bool color_group_avx512(const TileEntry*, const std::uint32_t*, int, int, float*);
-bool color_group_avx2(const TileEntry*, const std::uint32_t*, int, int, float*);
-bool color_group_baseline(const TileEntry*, const std::uint32_t*, int, int, float*);
+bool color_group_avx512(const TileEntry*, const std::uint32_t*, int, int, float*, bool);
+bool color_group_avx2(const TileEntry*, const std::uint32_t*, int, int, float*, bool);
+bool color_group_baseline(const TileEntry*, const std::uint32_t*, int, int, float*, bool);
 
-bool color_group(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
-  using Copy = bool (*)(const TileEntry*, const std::uint32_t*, int, int, float*);
+bool color_group(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb, bool all_plain) {
+  using Copy = bool (*)(const TileEntry*, const std::uint32_t*, int, int, float*, bool);
   static const Copy copy = [] {
     switch (shading::simd_level()) {
       case shading::SimdLevel::avx512: return color_group_avx512;
@@ -18,7 +18,7 @@ bool color_group(const TileEntry* entries, const std::uint32_t* ids, int lx, int
       default: return color_group_baseline;
     }
   }();
-  return copy(entries, ids, lx, ly, rgb);
+  return copy(entries, ids, lx, ly, rgb, all_plain);
 }
 
 }  // namespace valgus::raster

@@ -19,6 +19,8 @@ namespace valgus::raster {
 // their ids: writes their colours to rgb[0 .. 47] (R G B a pixel; an empty
 // pixel's three values are unspecified) and returns true, or returns false
 // as soon as an id names an entry of another kind (rgb then partly written).
-bool color_group(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb);
+// all_plain: every entry is plain-colour, so the kinds need no check (the
+// first gather of the check waited for the entries more than any other).
+bool color_group(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb, bool all_plain);
 
 }  // namespace valgus::raster

@@ -17,7 +17,7 @@ constexpr int kGroup = 16;
 constexpr std::int32_t kEntryWords = sizeof(TileEntry) / 4;
 static_assert(sizeof(TileEntry) % 4 == 0 && offsetof(TileEntry, plain_color) % 4 == 1);
 
-bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
+bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb, bool all_plain) {
   const hn::CappedTag<float, kGroup> d;
   const hn::RebindToSigned<decltype(d)> di;
   const hn::RebindToUnsigned<decltype(d)> du;
@@ -39,8 +39,10 @@ bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int 
     const auto covered = hn::RebindMask(di, hn::Not(empty));
     // Empty lanes read entry 0 (there is one: some lane is covered).
     const auto base = hn::Mul(hn::IfThenElseZero(covered, hn::BitCast(di, id)), hn::Set(di, kEntryWords));
-    const auto kind = hn::And(hn::GatherIndex(di, kind_word, base), plain_mask);
-    if (!hn::AllTrue(di, hn::Or(hn::RebindMask(di, empty), hn::Eq(kind, plain)))) return false;
+    if (!all_plain) {
+      const auto kind = hn::And(hn::GatherIndex(di, kind_word, base), plain_mask);
+      if (!hn::AllTrue(di, hn::Or(hn::RebindMask(di, empty), hn::Eq(kind, plain)))) return false;
+    }
     const auto fx = hn::Iota(d, float(lx + j));  // exact: small integers
     // (c + gx fx) + gy fy, gouraud_color()'s order.
     const auto at = [&](int k) {
@@ -60,8 +62,9 @@ HWY_AFTER_NAMESPACE();
 
 namespace valgus::raster {
 
-bool VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb) {
-  return HWY_NAMESPACE::ColorGroup(entries, ids, lx, ly, rgb);
+bool VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb,
+                              bool all_plain) {
+  return HWY_NAMESPACE::ColorGroup(entries, ids, lx, ly, rgb, all_plain);
 }
 
 }  // namespace valgus::raster

@@ -309,6 +309,8 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
   phong.count = 0;
   phong.material = ~0u;  // no batch yet, whatever the previous layer left
   bool textured = false;  // of phong.material, decided when the batch's material changes
+  const bool all_plain =
+      std::all_of(buf.entries.begin(), buf.entries.end(), [](const TileEntry& e) { return e.plain_color; });
   for (int y = rect.y0; y < rect.y1; ++y) {
     out.start_row(y);
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
@@ -318,7 +320,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       // Gouraud or flat (color_group.h): the same colours as one at a time
       // below.
       if (const int lx = x - rect.x0; scratch && lx % 16 == 0 && !buf.entries.empty() &&
-                                      color_group(buf.entries.data(), ids + x, lx, y - rect.y0, scratch + 3 * lx)) {
+                                      color_group(buf.entries.data(), ids + x, lx, y - rect.y0, scratch + 3 * lx, all_plain)) {
         x += 15;
         continue;
       }
