@@ -21,6 +21,7 @@
 #include <bit>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
@@ -341,30 +342,36 @@ bool rasterize_samples(const Corners& t, std::uint32_t id, const TileRect& rect,
 #if HWY_TARGET != HWY_SCALAR
 // Small triangles several at a time (issue 11): most bin entries of a dense
 // mesh are triangles under 64 pixels across whose box within the tile is at
-// most 8 x 8 pixels. For a vector of such entries the vertices are gathered,
-// and the raster order, the box, the coverage of its up to 64 centres,
-// their depths and the barycentric planes computed lane-wise, with exactly
-// the scalar path's operations: 32-bit edge values (exact at this size),
-// the same double-precision 1 / 2A, dz and planes, the same float depth sums.
-// Only the depth test, which must follow submission order, and the entry
-// stay per triangle. Other entries (clipped, larger, not opaque) take the
-// scalar path in their place in the sequence.
+// most 16 x 16 pixels (8 x 8 multisampled). For a vector of such entries the
+// vertices are gathered, and the raster order, the box, the coverage of its
+// centres, their depths and the barycentric planes computed lane-wise, with
+// exactly the scalar path's operations: 32-bit edge values (exact at this
+// size), the same double-precision 1 / 2A, dz and planes, the same float
+// depth sums. Only the depth test, which must follow submission order, and
+// the entry stay per triangle. Other entries (clipped, larger, not opaque)
+// take the scalar path in their place in the sequence.
 constexpr int kBatch = 16;
-constexpr int kBatchBox = 8;      // boxes up to 8 x 8 pixels within the tile
 constexpr int kBatchSamples = 4;  // multisampling up to 4x
+// The box side: one sample 16 (the 9-10 pixel boxes of a finely divided
+// sphere filling the frame), 2 or 4 samples 8, in the same storage.
+constexpr int BatchBox(int samples) { return samples == 1 ? 16 : 8; }
+constexpr int kBatchCells = 256;  // BatchBox(s)^2 * s for s = 1 and 4
+constexpr int kBatchWords = kBatchCells / 32;
 
 struct SmallBatch {
   int count;
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
-  // Per sample: the box's first pixel, the depths at the sample of pixel
-  // (x0 + (q & 7), y0 + (q >> 3)) and whether it is inside (bit q of the pair).
+  // Per sample s: the box's first pixel, the depth at the sample of pixel
+  // (x0 + q % box, y0 + q / box), at z[s * box^2 + q], and whether it is
+  // inside (bit s * box^2 + q of the covered words).
   alignas(64) std::int32_t x0[kBatchSamples][kBatch], y0[kBatchSamples][kBatch];
-  alignas(64) float z[kBatchSamples][kBatchBox * kBatchBox][kBatch];
-  alignas(64) std::uint32_t covered[kBatchSamples][2][kBatch];
+  alignas(64) float z[kBatchCells][kBatch];
+  alignas(64) std::uint32_t covered[kBatchWords][kBatch];
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
   // Gouraud lanes: their entries' colour planes (TileEntry::color, r g b Q).
   alignas(64) float color_c[4][kBatch], color_gx[4][kBatch], color_gy[4][kBatch];
+  int box = 8;  // the side of the boxes: 8, or BatchBox(1) where that costs less
   std::uint64_t candidate = 0, fast = 0, back = 0, gouraud = 0;
 };
 
@@ -464,43 +471,56 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 // box with few covered centres (most of a dense mesh's) is tested one by
 // one; the rows need masked loads and stores that cannot touch pixels
 // beyond the box (AVX2 and AVX-512), so the baseline target tests one by one.
+template <int kBox>
 HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rect, float* depth, std::uint32_t* ids,
                           std::uint32_t id) {
-  const std::uint64_t mask = b.covered[s][0][l] | std::uint64_t(b.covered[s][1][l]) << 32;
+  constexpr int kCells = kBox * kBox, kWords = kCells / 32, kRowsPerWord = 32 / kBox;
+  constexpr std::uint32_t kRowMask = (std::uint64_t(1) << kBox) - 1;
+  const std::uint32_t* words = &b.covered[s * kWords][0];  // word w of lane l: words[w * kBatch + l]
+  const float* z_at = &b.z[s * kCells][0];                 // centre q of lane l: z_at[q * kBatch + l]
   const int origin = (b.y0[s][l] - rect.y0) * kTileSize + (b.x0[s][l] - rect.x0);
+  int count = 0;
+  for (int w = 0; w < kWords; ++w) count += std::popcount(words[w * kBatch + l]);
   bool won = false;
-  if (HWY_TARGET > HWY_AVX2 || std::popcount(mask) <= 3) {
-    for (std::uint64_t bits = mask; bits; bits &= bits - 1) {
-      const int q = std::countr_zero(bits);
-      const int index = origin + (q / kBatchBox) * kTileSize + q % kBatchBox;
-      if (b.z[s][q][l] < depth[index]) {
-        depth[index] = b.z[s][q][l];
-        ids[index] = id;
-        won = true;
+  if (HWY_TARGET > HWY_AVX2 || count <= 3) {
+    for (int w = 0; w < kWords; ++w)
+      for (std::uint32_t bits = words[w * kBatch + l]; bits; bits &= bits - 1) {
+        const int q = 32 * w + std::countr_zero(bits);
+        const int index = origin + (q / kBox) * kTileSize + q % kBox;
+        const float z = z_at[q * kBatch + l];
+        if (z < depth[index]) {
+          depth[index] = z;
+          ids[index] = id;
+          won = true;
+        }
       }
-    }
     return won;
   }
-  const hn::CappedTag<float, kBatchBox> d;
+  const hn::CappedTag<float, kBox> d;
   const hn::RebindToSigned<decltype(d)> di;
   const hn::RebindToUnsigned<decltype(d)> du;
   const int N = static_cast<int>(hn::Lanes(d));
-  const unsigned lane_bits = (1u << N) - 1;
-  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
+  const std::uint32_t lane_bits = N >= 32 ? ~0u : (1u << N) - 1;
+  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // z_at's next centre of the row
   const auto vid = hn::Set(du, id);
-  for (int j = 0; j < kBatchBox; ++j) {
-    const auto row = static_cast<unsigned>(mask >> (kBatchBox * j)) & 0xFFu;
-    for (int i = 0; row >> i; i += N) {
-      const auto in = static_cast<std::uint8_t>((row >> i) & lane_bits);
-      if (!in) continue;
-      const auto covered = hn::LoadMaskBits(d, &in);
-      float* z_plane = depth + origin + j * kTileSize + i;
-      const auto z = hn::GatherIndex(d, &b.z[s][kBatchBox * j + i][l], stride);
-      const auto nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, z_plane)));
-      if (hn::AllFalse(d, nearer)) continue;
-      hn::BlendedStore(z, nearer, d, z_plane);
-      hn::BlendedStore(vid, hn::RebindMask(du, nearer), du, ids + origin + j * kTileSize + i);
-      won = true;
+  for (int w = 0; w < kWords; ++w) {
+    const std::uint32_t bits = words[w * kBatch + l];
+    for (int r = 0; r < kRowsPerWord && bits >> (kBox * r); ++r) {
+      const int j = w * kRowsPerWord + r;
+      const std::uint32_t row = (bits >> (kBox * r)) & kRowMask;
+      for (int i = 0; row >> i; i += N) {
+        const std::uint32_t in = (row >> i) & lane_bits;
+        if (!in) continue;
+        const std::uint8_t in_bytes[4] = {static_cast<std::uint8_t>(in), static_cast<std::uint8_t>(in >> 8), 0, 0};
+        const auto covered = hn::LoadMaskBits(d, in_bytes);
+        float* z_plane = depth + origin + j * kTileSize + i;
+        const auto z = hn::GatherIndex(d, z_at + (kBox * j + i) * kBatch + l, stride);
+        const auto nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, z_plane)));
+        if (hn::AllFalse(d, nearer)) continue;
+        hn::BlendedStore(z, nearer, d, z_plane);
+        hn::BlendedStore(vid, hn::RebindMask(du, nearer), du, ids + origin + j * kTileSize + i);
+        won = true;
+      }
     }
   }
   return won;
@@ -582,7 +602,7 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   const VI ri1 = hn::IfThenElse(back, i2, i1), ri2 = hn::IfThenElse(back, i1, i2);
   const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
   const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
-  const VI near_limit = hn::Set(di, 64 * kSubpixel), box_limit = hn::Set(di, kBatchBox);
+  const VI near_limit = hn::Set(di, 64 * kSubpixel), box_limit = hn::Set(di, BatchBox(kSamples));
   MI fast = hn::And(lanes, hn::And(hn::Lt(hn::Sub(hi_x, lo_x), near_limit), hn::Lt(hn::Sub(hi_y, lo_y), near_limit)));
   // Each sample's pixel box (pixel_box() of the moved corners), clipped to
   // the tile (end exclusive): the first and one less than the count.
@@ -604,6 +624,26 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
                            hn::Set(di, rect.y1 - 1));
     w[s] = hn::Sub(bx1, bx0[s]), h[s] = hn::Sub(by1, by0[s]);
     fast = hn::And(fast, hn::And(hn::Lt(w[s], box_limit), hn::Lt(h[s], box_limit)));
+  }
+  b.box = 8;
+  if constexpr (BatchBox(kSamples) > 8) {
+    // The loop below covers the largest box of the lanes: a few lanes over
+    // 8 x 8 among small ones would widen it for all, and cost more than
+    // the scalar path takes for them. A scalar triangle of such a box
+    // costs about as much as kScalarCost centres of the loop (on the bench
+    // scenes any cost from 24 up to always taking the lanes measured alike).
+    constexpr int kScalarCost = 32;
+    const VI small_limit = hn::Set(di, 8);
+    const MI small = hn::And(fast, hn::And(hn::Lt(w[0], small_limit), hn::Lt(h[0], small_limit)));
+    const auto extent = [&](MI m) {
+      return (hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(m, w[0]))) + 1) *
+             (hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(m, h[0]))) + 1);
+    };
+    const int large = std::popcount(Bits(di, hn::AndNot(small, fast)) & b.candidate);
+    if (large && extent(fast) > extent(small) + kScalarCost * large)
+      fast = small;
+    else if (large)
+      b.box = BatchBox(kSamples);
   }
   b.fast = Bits(di, fast) & b.candidate;
   if (!b.fast) return;
@@ -656,44 +696,58 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
     hn::Store(plane_gy[k], df, b.gy[k]);
   }
   if (b.gouraud & b.fast) GouraudPlanes(f, di, back, plane_c, plane_gx, plane_gy, b);
-  for (int s = 0; s < samples; ++s) {
-    hn::Store(bx0[s], di, b.x0[s]);
-    hn::Store(by0[s], di, b.y0[s]);
-    // Edge values at the sample of the box's first pixel (the moved
-    // triangle's at its centre; the fill rule's bias is the same).
-    const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0[s]), hn::Set(di, kSubpixel / 2 + sx[s]));
-    const VI oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0[s]), hn::Set(di, kSubpixel / 2 + sy[s]));
-    // One sample: the planes' origin is this point, their edges these.
-    const EdgeSteps e[3] = {kSamples > 1 ? Steps(di, rx1, ry1, rx2, ry2, ox, oy) : steps[0],
-                            kSamples > 1 ? Steps(di, rx2, ry2, x0, y0, ox, oy) : steps[1],
-                            kSamples > 1 ? Steps(di, x0, y0, rx1, ry1, ox, oy) : steps[2]};
-    // Centres row by row up to the largest box of the batch's lanes.
-    const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w[s])));
-    const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h[s])));
-    VI covered[2] = {zero, zero};
-    VI row[3] = {e[0].e, e[1].e, e[2].e};
-    VI row1 = kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1];  // unbiased
-    VI row2 = kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2];
-    for (int j = 0; j <= last_j; ++j) {
-      const MI row_in = hn::Gt(h[s], hn::Set(di, j - 1));
-      VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
-      for (int i = 0; i <= last_i; ++i) {
-        const int q = kBatchBox * j + i;
-        const MI in_box = hn::And(row_in, hn::Gt(w[s], hn::Set(di, i - 1)));
-        const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
-        covered[q >> 5] =
-            hn::Or(covered[q >> 5], hn::IfThenElseZero(inside, hn::Set(di, std::int32_t(1u << (q & 31)))));
-        hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)),
-                  df, b.z[s][q]);
-        for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
-        at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
+  // Each sample's coverage and depths, in boxes of side kBox.
+  const auto cover = [&](auto box) {
+    constexpr int kBox = decltype(box)::value, kCells = kBox * kBox, kRowsPerWord = 32 / kBox;
+    static_assert(kCells * kSamples <= kBatchCells);
+    for (int s = 0; s < samples; ++s) {
+      hn::Store(bx0[s], di, b.x0[s]);
+      hn::Store(by0[s], di, b.y0[s]);
+      // Edge values at the sample of the box's first pixel (the moved
+      // triangle's at its centre; the fill rule's bias is the same).
+      const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0[s]), hn::Set(di, kSubpixel / 2 + sx[s]));
+      const VI oy = hn::Add(hn::ShiftLeft<kSubpixelBits>(by0[s]), hn::Set(di, kSubpixel / 2 + sy[s]));
+      // One sample: the planes' origin is this point, their edges these.
+      const EdgeSteps e[3] = {kSamples > 1 ? Steps(di, rx1, ry1, rx2, ry2, ox, oy) : steps[0],
+                              kSamples > 1 ? Steps(di, rx2, ry2, x0, y0, ox, oy) : steps[1],
+                              kSamples > 1 ? Steps(di, x0, y0, rx1, ry1, ox, oy) : steps[2]};
+      // Centres row by row up to the largest box of the batch's lanes.
+      const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w[s])));
+      const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h[s])));
+      std::uint32_t* words = &b.covered[s * kCells / 32][0];
+      VI row[3] = {e[0].e, e[1].e, e[2].e};
+      VI row1 = kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1];  // unbiased
+      VI row2 = kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2];
+      VI word = zero;  // the covered bits of rows j - j % kRowsPerWord to j
+      for (int j = 0; j <= last_j; ++j) {
+        const MI row_in = hn::Gt(h[s], hn::Set(di, j - 1));
+        VI at[3] = {row[0], row[1], row[2]}, at1 = row1, at2 = row2;
+        for (int i = 0; i <= last_i; ++i) {
+          const int q = kBox * j + i;
+          const MI in_box = hn::And(row_in, hn::Gt(w[s], hn::Set(di, i - 1)));
+          const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
+          word = hn::Or(word, hn::IfThenElseZero(inside, hn::Set(di, std::int32_t(1u << (q & 31)))));
+          hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)),
+                    df, &b.z[s * kCells + q][0]);
+          for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
+          at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
+        }
+        if (j % kRowsPerWord == kRowsPerWord - 1 || j == last_j) {
+          hn::Store(hn::BitCast(du, word), du, words + j / kRowsPerWord * kBatch);
+          word = zero;
+        }
+        for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
+        row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
       }
-      for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
-      row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
+      // The words below last_j's were stored; the rest are zero (all of them
+      // when last_j is -1: every lane's box of this sample outside the tile).
+      for (int k = (last_j + kRowsPerWord) / kRowsPerWord; k < kCells / 32; ++k)
+        hn::Store(hn::Zero(du), du, words + k * kBatch);
     }
-    hn::Store(hn::BitCast(du, covered[0]), du, b.covered[s][0]);
-    hn::Store(hn::BitCast(du, covered[1]), du, b.covered[s][1]);
-  }
+  };
+  if constexpr (BatchBox(kSamples) > 8)
+    if (b.box > 8) return cover(std::integral_constant<int, BatchBox(kSamples)>());
+  cover(std::integral_constant<int, 8>());
 }
 #endif
 
@@ -792,8 +846,9 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
           for (int s = 0; s < (pattern ? pattern->count : 1); ++s)
-            won |= DepthTest(b, s, l, rect, pattern ? buf.samples.depth_plane(s) : buf.depth,
-                             pattern ? buf.samples.id_plane(s) : buf.id, id);
+            won |= pattern ? DepthTest<BatchBox(2)>(b, s, l, rect, buf.samples.depth_plane(s), buf.samples.id_plane(s), id)
+                   : b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, rect, buf.depth, buf.id, id)
+                               : DepthTest<8>(b, s, l, rect, buf.depth, buf.id, id);
           if (!won) continue;
           const bool back = b.back & bit;
           TileEntry& e = buf.entries.emplace_back();

@@ -237,6 +237,17 @@ TEST(RasterFillRule, SmallTrianglesWithManyCentresKeepDepthOrderAndCoverage) {
   expect_small_triangles_keep_depth_order(5);
 }
 
+TEST(RasterFillRule, SmallTrianglesInBoxesOver8KeepDepthOrderAndCoverage) {
+  // 10-pixel cells: triangles whose boxes within a tile are 9 to 12 pixels
+  // across, which one-sample frames batch in 16 x 16 boxes.
+  expect_small_triangles_keep_depth_order(10);
+}
+
+TEST(RasterFillRule, GridOfBoxesOver8IsWatertight) {
+  // 10-pixel cells jittered by up to 1.2 pixels over four tiles.
+  expect_grid_watertight(80, 7, 4.5, 10, 300, 13);
+}
+
 TEST(RasterFillRule, SmallTrianglesOfOneDrawCoverEachSampleOnce) {
   // The same with 4x multisampling (standard positions, 1/16 pixel from the
   // centre, window y down: (-2, 6), (6, 2), (-6, -2), (2, -6)): a red grid
