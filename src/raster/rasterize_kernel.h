@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
@@ -355,19 +356,26 @@ constexpr int kBatchSamples = 4;  // multisampling up to 4x
 // The box side: one sample 16 (the 9-10 pixel boxes of a finely divided
 // sphere filling the frame), 2 or 4 samples 8, in the same storage.
 constexpr int BatchBox(int samples) { return samples == 1 ? 16 : 8; }
-constexpr int kBatchCells = 256;  // BatchBox(s)^2 * s for s = 1 and 4
+constexpr int kBatchCells = 256;  // BatchBox(s)^2 * s for s = 1 and 4: the covered bits
 constexpr int kBatchWords = kBatchCells / 32;
 
 struct SmallBatch {
   int count;
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
-  // Per sample s: the box's first pixel, the depth at the sample of pixel
-  // (x0 + q % box, y0 + q / box), at z[s * box^2 + q], and whether it is
-  // inside (bit s * box^2 + q of the covered words).
+  // Per sample s: the box's first pixel, whether the sample of pixel
+  // (x0 + q % box, y0 + q / box) is inside (bit s * box^2 + q of the
+  // covered words), and the unbiased edge values E1, E2 at the sample of
+  // the first pixel, from which the depth test recomputes the depths,
+  // z0 + float(E1) dz1 + float(E2) dz2, with the steps of E1 and E2.
+  // Boxes of 8 x 8 also store the depths, at z[s * 64 + q]: a triangle of
+  // a few covered centres reads them instead of recomputing them.
   alignas(64) std::int32_t x0[kBatchSamples][kBatch], y0[kBatchSamples][kBatch];
-  alignas(64) float z[kBatchCells][kBatch];
   alignas(64) std::uint32_t covered[kBatchWords][kBatch];
+  alignas(64) float z[kBatchSamples * 64][kBatch];
+  alignas(64) std::int32_t e1[kBatchSamples][kBatch], e2[kBatchSamples][kBatch];
+  alignas(64) std::int32_t e1_x[kBatch], e1_y[kBatch], e2_x[kBatch], e2_y[kBatch];
+  alignas(64) float z0[kBatch], dz1[kBatch], dz2[kBatch];
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
   // Gouraud lanes: their entries' colour planes (TileEntry::color, r g b Q).
   alignas(64) float color_c[4][kBatch], color_gx[4][kBatch], color_gy[4][kBatch];
@@ -471,23 +479,39 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 // box with few covered centres (most of a dense mesh's) is tested one by
 // one; the rows need masked loads and stores that cannot touch pixels
 // beyond the box (AVX2 and AVX-512), so the baseline target tests one by one.
+// Boxes of 8 x 8 read the depths SmallTriangles stored (one store a centre
+// for all lanes); 16 x 16 boxes recompute them from the edge values, since a
+// row of 16 stored depths lies in 16 cache lines (its gather was the batch's
+// longest wait on the big sphere), and storing 256 per lane cost more.
 template <int kBox>
 HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rect, float* depth, std::uint32_t* ids,
                           std::uint32_t id) {
-  constexpr int kCells = kBox * kBox, kWords = kCells / 32, kRowsPerWord = 32 / kBox;
+  constexpr int kWords = kBox * kBox / 32, kRowsPerWord = 32 / kBox;
   constexpr std::uint32_t kRowMask = (std::uint64_t(1) << kBox) - 1;
   const std::uint32_t* words = &b.covered[s * kWords][0];  // word w of lane l: words[w * kBatch + l]
-  const float* z_at = &b.z[s * kCells][0];                 // centre q of lane l: z_at[q * kBatch + l]
   const int origin = (b.y0[s][l] - rect.y0) * kTileSize + (b.x0[s][l] - rect.x0);
+  // E1 and E2 at centre (i, j) of the box as SmallTriangles' planes give
+  // them (in wrapping 32-bit arithmetic, exact within the box), and the
+  // depth there.
+  const auto edge = [&](int i, int j) {
+    return std::pair{static_cast<std::int32_t>(std::uint32_t(b.e1[s][l]) + std::uint32_t(i) * std::uint32_t(b.e1_x[l]) +
+                                               std::uint32_t(j) * std::uint32_t(b.e1_y[l])),
+                     static_cast<std::int32_t>(std::uint32_t(b.e2[s][l]) + std::uint32_t(i) * std::uint32_t(b.e2_x[l]) +
+                                               std::uint32_t(j) * std::uint32_t(b.e2_y[l]))};
+  };
+  const auto depth_at = [&](int i, int j) {
+    const auto [e1, e2] = edge(i, j);
+    return b.z0[l] + float(e1) * b.dz1[l] + float(e2) * b.dz2[l];
+  };
   int count = 0;
   for (int w = 0; w < kWords; ++w) count += std::popcount(words[w * kBatch + l]);
   bool won = false;
   if (HWY_TARGET > HWY_AVX2 || count <= 3) {
     for (int w = 0; w < kWords; ++w)
       for (std::uint32_t bits = words[w * kBatch + l]; bits; bits &= bits - 1) {
-        const int q = 32 * w + std::countr_zero(bits);
-        const int index = origin + (q / kBox) * kTileSize + q % kBox;
-        const float z = z_at[q * kBatch + l];
+        const int q = 32 * w + std::countr_zero(bits), i = q % kBox, j = q / kBox;
+        const int index = origin + j * kTileSize + i;
+        const float z = kBox == 8 ? b.z[s * 64 + q][l] : depth_at(i, j);
         if (z < depth[index]) {
           depth[index] = z;
           ids[index] = id;
@@ -501,7 +525,11 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rec
   const hn::RebindToUnsigned<decltype(d)> du;
   const int N = static_cast<int>(hn::Lanes(d));
   const std::uint32_t lane_bits = N >= 32 ? ~0u : (1u << N) - 1;
-  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // z_at's next centre of the row
+  const auto lane = hn::Iota(du, 0);
+  const auto lane_e1 = hn::Mul(lane, hn::Set(du, std::uint32_t(b.e1_x[l])));
+  const auto lane_e2 = hn::Mul(lane, hn::Set(du, std::uint32_t(b.e2_x[l])));
+  const auto vz0 = hn::Set(d, b.z0[l]), vdz1 = hn::Set(d, b.dz1[l]), vdz2 = hn::Set(d, b.dz2[l]);
+  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
   const auto vid = hn::Set(du, id);
   for (int w = 0; w < kWords; ++w) {
     const std::uint32_t bits = words[w * kBatch + l];
@@ -514,7 +542,13 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rec
         const std::uint8_t in_bytes[4] = {static_cast<std::uint8_t>(in), static_cast<std::uint8_t>(in >> 8), 0, 0};
         const auto covered = hn::LoadMaskBits(d, in_bytes);
         float* z_plane = depth + origin + j * kTileSize + i;
-        const auto z = hn::GatherIndex(d, z_at + (kBox * j + i) * kBatch + l, stride);
+        const auto z = [&] {
+          if constexpr (kBox == 8) return hn::GatherIndex(d, &b.z[s * 64 + kBox * j + i][l], stride);
+          const auto [e1, e2] = edge(i, j);
+          const auto at1 = hn::BitCast(di, hn::Add(hn::Set(du, static_cast<std::uint32_t>(e1)), lane_e1));
+          const auto at2 = hn::BitCast(di, hn::Add(hn::Set(du, static_cast<std::uint32_t>(e2)), lane_e2));
+          return hn::Add(hn::Add(vz0, hn::Mul(hn::ConvertTo(d, at1), vdz1)), hn::Mul(hn::ConvertTo(d, at2), vdz2));
+        }();
         const auto nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, z_plane)));
         if (hn::AllFalse(d, nearer)) continue;
         hn::BlendedStore(z, nearer, d, z_plane);
@@ -696,7 +730,15 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
     hn::Store(plane_gy[k], df, b.gy[k]);
   }
   if (b.gouraud & b.fast) GouraudPlanes(f, di, back, plane_c, plane_gx, plane_gy, b);
-  // Each sample's coverage and depths, in boxes of side kBox.
+  // The depth planes; the steps of E1 and E2 are the same for every sample.
+  hn::Store(z0, df, b.z0);
+  hn::Store(dz1, df, b.dz1);
+  hn::Store(dz2, df, b.dz2);
+  hn::Store(steps[1].sx, di, b.e1_x);
+  hn::Store(steps[1].sy, di, b.e1_y);
+  hn::Store(steps[2].sx, di, b.e2_x);
+  hn::Store(steps[2].sy, di, b.e2_y);
+  // Each sample's coverage, in boxes of side kBox.
   const auto cover = [&](auto box) {
     constexpr int kBox = decltype(box)::value, kCells = kBox * kBox, kRowsPerWord = 32 / kBox;
     static_assert(kCells * kSamples <= kBatchCells);
@@ -715,9 +757,10 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
       const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w[s])));
       const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h[s])));
       std::uint32_t* words = &b.covered[s * kCells / 32][0];
+      hn::Store(kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1], di, b.e1[s]);  // unbiased
+      hn::Store(kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2], di, b.e2[s]);
       VI row[3] = {e[0].e, e[1].e, e[2].e};
-      VI row1 = kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1];  // unbiased
-      VI row2 = kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2];
+      VI row1 = hn::Load(di, b.e1[s]), row2 = hn::Load(di, b.e2[s]);
       VI word = zero;  // the covered bits of rows j - j % kRowsPerWord to j
       for (int j = 0; j <= last_j; ++j) {
         const MI row_in = hn::Gt(h[s], hn::Set(di, j - 1));
@@ -727,17 +770,19 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
           const MI in_box = hn::And(row_in, hn::Gt(w[s], hn::Set(di, i - 1)));
           const MI inside = hn::AndNot(hn::Lt(hn::Or(hn::Or(at[0], at[1]), at[2]), zero), in_box);
           word = hn::Or(word, hn::IfThenElseZero(inside, hn::Set(di, std::int32_t(1u << (q & 31)))));
-          hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)),
-                    df, &b.z[s * kCells + q][0]);
           for (int k = 0; k < 3; ++k) at[k] = hn::Add(at[k], e[k].sx);
-          at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
+          if constexpr (kBox == 8) {
+            hn::Store(hn::Add(hn::Add(z0, hn::Mul(hn::ConvertTo(df, at1), dz1)), hn::Mul(hn::ConvertTo(df, at2), dz2)),
+                      df, b.z[s * 64 + q]);
+            at1 = hn::Add(at1, e[1].sx), at2 = hn::Add(at2, e[2].sx);
+          }
         }
         if (j % kRowsPerWord == kRowsPerWord - 1 || j == last_j) {
           hn::Store(hn::BitCast(du, word), du, words + j / kRowsPerWord * kBatch);
           word = zero;
         }
         for (int k = 0; k < 3; ++k) row[k] = hn::Add(row[k], e[k].sy);
-        row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
+        if constexpr (kBox == 8) row1 = hn::Add(row1, e[1].sy), row2 = hn::Add(row2, e[2].sy);
       }
       // The words below last_j's were stored; the rest are zero (all of them
       // when last_j is -1: every lane's box of this sample outside the tile).
