@@ -137,7 +137,7 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
     return shade_textured_pixel(frame, frame.materials[e.material], e.vertex, b, barycentrics(e, dx + 1, dy),
                                 barycentrics(e, dx, dy + 1), p, n, e.back_face);
   }
-  const glm::vec3 lit = e.shading == ShadingMode::flat ? e.flat_color : gouraud_color(e, dx, dy);
+  const glm::vec3 lit = e.shading == ShadingMode::flat ? flat_color(e) : gouraud_color(e, dx, dy);
   const glm::vec4 base = base_color(frame, e, dx, dy);
   return {lit * glm::vec3(base), base.w};
 }

@@ -814,7 +814,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     const glm::uvec3 tri = o.vertex_base + o.mesh->triangles[t.triangle];
     // Multisampled frames alpha-test MASK per pixel (docs/shading.md, "Alpha").
     if (const AlphaMode alpha = frame.materials[material].alpha; alpha != AlphaMode::opaque) {
-      const TileEntry entry{o.shading, t.back_face, false, material, {tri.x, tri.y, tri.z}, t.bary, {}, glm::vec3(0), {}};
+      const TileEntry entry{o.shading, t.back_face, false, material, {tri.x, tri.y, tri.z}, t.bary, {}, {}};
       if (pattern && alpha == AlphaMode::mask)
         masked_samples(frame, t, entry, rect, *pattern, buf);
       else
@@ -830,7 +830,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
     TileEntry& e = buf.entries.emplace_back();
     const bool gouraud = o.shading == ShadingMode::gouraud;
     e = {o.shading, t.back_face, gouraud && !frame.materials[material].textured, material, {tri.x, tri.y, tri.z},
-         t.bary, planes, glm::vec3(0), {}};
+         t.bary, planes, {}};
     if (gouraud) set_color_planes(frame, e);
   };
   for (const SetupChunk& chunk : chunks) {
@@ -909,7 +909,6 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
             e.planes.gy[j] = b.gy[k][l];
           }
           e.bary = nullptr;
-          e.flat_color = glm::vec3(0);
           if (b.gouraud & bit)
             for (int k = 0; k < 4; ++k) {
               e.color.c[k] = b.color_c[k][l];

@@ -212,10 +212,9 @@ void light_flat_entries(const Frame& frame, TileBuffers& buf) {
     const bool plain = !frame.materials[points.material].textured;
     for (int i = 0; i < points.count; ++i) {
       TileEntry& e = buf.entries[buf.flat_entry[i]];
-      e.flat_color = {points.r[i], points.g[i], points.b[i]};
-      // The colour as planes too (constant: (c + 0 fx + 0 fy) / 1 is c
-      // exactly), so that color_group.h colours flat pixels with Gouraud's.
-      e.color = {{e.flat_color.x, e.flat_color.y, e.flat_color.z, 1.0f}, {}, {}};
+      // The colour as constant planes ((c + 0 fx + 0 fy) / 1 is c exactly),
+      // so that color_group.h colours flat pixels with Gouraud's.
+      e.color = {{points.r[i], points.g[i], points.b[i], 1.0f}, {}, {}};
       e.plain_color = plain;
     }
     points.count = 0;
@@ -289,7 +288,7 @@ void add_phong_run(const Frame& frame, const TileEntry& e, const TileRect& rect,
 }
 
 template <typename Pixels>
-void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels& out) {
+void flush(const Frame& frame, PhongPoints& points, Pixels& out) {
   if (points.count == 0) return;
   normalize_normals(points.nx, points.ny, points.nz, static_cast<std::size_t>(points.count));
   light_batch(frame, points.material, points.batch(points.count), points);
@@ -297,7 +296,7 @@ void flush(const Frame& frame, PhongPoints& points, const TileRect& rect, Pixels
 }
 
 template <typename Pixels>
-void flush_textured(const Frame& frame, TexturedBatch& batch, const TileRect& rect, Pixels& out) {
+void flush_textured(const Frame& frame, TexturedBatch& batch, Pixels& out) {
   if (batch.count == 0) return;
   light_textured_batch(frame, batch);
   put_lit(batch, out);
@@ -338,7 +337,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         continue;
       }
       if (entry.shading == ShadingMode::flat) {
-        out.put_covered(local, entry.flat_color);
+        out.put_covered(local, flat_color(entry));
         continue;
       }
       if (entry.shading == ShadingMode::gouraud) {
@@ -346,14 +345,14 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         continue;
       }
       if (entry.material != phong.material) {
-        flush(frame, phong, rect, out);
+        flush(frame, phong, out);
         phong.material = entry.material;
         textured = frame.materials[entry.material].textured;
       }
       if (textured) {
         // This pixel and the next ones of the row that the same entry won,
         // as far as the batch has room.
-        if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, rect, out);
+        if (buf.textured.count == kTexturedBatch) flush_textured(frame, buf.textured, out);
         const int end = std::min(run_end(ids, x, rect.x1), x + (kTexturedBatch - buf.textured.count));
         add_textured_run(frame, entry, rect, x - rect.x0, end - rect.x0, y - rect.y0, buf.textured);
         x = end - 1;
@@ -365,8 +364,8 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       x = end - 1;
     }
   }
-  flush(frame, phong, rect, out);
-  flush_textured(frame, buf.textured, rect, out);
+  flush(frame, phong, out);
+  flush_textured(frame, buf.textured, out);
   if (frame.stylised) stylise_tile(frame, buf, rect, out);
   // Multisampled tiles blend after their resolve (msaa_resolve.cpp: blend_samples).
   if (!buf.blend.empty() && frame.samples == 1) blend_tile(frame, buf, rect, out);

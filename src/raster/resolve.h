@@ -11,7 +11,7 @@ namespace valgus::raster {
 // SrgbImage as 8-bit sRGB codes.
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, Image& image);
 void resolve_tile(const Frame& frame, TileBuffers& buffers, const TileRect& rect, SrgbImage& image);
-// Lights the tile's flat entries (TileEntry::flat_color), for the triangles
+// Lights the tile's flat entries (their colour planes, flat_color()), for the triangles
 // that won pixels. resolve_tile does it itself; a multisampled tile once,
 // before shading its layers.
 void light_flat_entries(const Frame& frame, TileBuffers& buffers);

@@ -48,9 +48,13 @@ struct TileEntry {
   std::uint32_t vertex[3];  // frame vertex indices of the original triangle
   const ClipBary* bary;     // nullptr if not clipped
   BaryPlanes planes;
-  glm::vec3 flat_color;     // flat shading: the triangle's one colour, lit by resolve_tile
-  ColorPlanes color;        // Gouraud shading; flat once lit (constant planes of flat_color)
+  // Gouraud shading; flat shading once lit by resolve_tile: constant planes
+  // of the triangle's one colour (flat_color()).
+  ColorPlanes color;
 };
+
+// A lit flat entry's colour: (c + 0 fx + 0 fy) / 1, its planes' c exactly.
+inline glm::vec3 flat_color(const TileEntry& e) { return {e.color.c[0], e.color.c[1], e.color.c[2]}; }
 
 // Moves every plane of the entry by (ox, oy) pixels: the pixel centre then
 // evaluates what (dx + ox, dy + oy) did (multisampling's centroid).
