@@ -6,6 +6,9 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 add_executable(make_meshes make_meshes.cpp)
 target_link_libraries(make_meshes PRIVATE glm::glm)
 
+# The machine speed probe the benchmark runs before each round.
+add_executable(speed_probe speed_probe.cpp)
+
 add_executable(compare_png compare_png.cpp)
 target_link_libraries(compare_png PRIVATE PNG::PNG)
 
@@ -15,7 +18,7 @@ add_executable(gl_reference gl_reference.cpp gl_context.cpp gl_glsl.cpp gl_progr
 target_include_directories(gl_reference PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gl_reference PRIVATE valgus OpenGL::OpenGL OpenGL::EGL CLI11::CLI11)
 
-foreach(tool make_meshes compare_png gl_reference)
+foreach(tool make_meshes compare_png gl_reference speed_probe)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
 endforeach()
 

@@ -16,6 +16,7 @@ set -euo pipefail
 source "$(dirname "$0")/bench_lib.sh"
 bench_start run.sh "$@"
 MAKE_MESHES=$BUILD/bench/make_meshes
+PROBE=$BUILD/bench/speed_probe
 REPEAT=${BENCH_REPEAT:-10}
 ROUNDS=${BENCH_ROUNDS:-3}
 SCALING=${BENCH_SCALING:-1}
@@ -25,7 +26,7 @@ SCENES=(bunny-phong dense-gouraud overdraw-phong tiny-triangles many-objects sph
         big-sphere-gouraud big-sphere-phong)
 TRIANGLE_STEPS=(10000 30000 100000 300000 1000000 2000000 4000000)
 RESOLUTIONS=(640x480 1280x720 1920x1080 2560x1440 3840x2160)
-require_tools "$GL_REFERENCE" "$COMPARE" "$MAKE_MESHES"
+require_tools "$GL_REFERENCE" "$COMPARE" "$MAKE_MESHES" "$PROBE"
 mkdir -p "$MESHES" "$OUT"
 failures=0
 
@@ -65,14 +66,18 @@ run_one() {
 
 # measure THREADS SCENE TAG [size args]: alternates valgus and llvmpipe for
 # ROUNDS rounds; sets v_ms l_ms v_cpu v_rss l_rss triangles mesh_mb texture_mb renderer
-# psnr off (v_cpu: valgus's CPU time per frame, all threads, user + system).
+# psnr off (v_cpu: valgus's CPU time per frame, all threads, user + system)
+# and probe_ms, the machine speed probe's median over the rounds (run before
+# each valgus run; all_probes collects every probe of the run).
+all_probes=""
 measure() {
   local threads=$1 scene=$2 tag=$3; shift 3
-  local v_list="" l_list="" v_cpu_list="" v_rss_list="" l_rss_list="" v_image="" l_image="" round line
+  local v_list="" l_list="" v_cpu_list="" v_rss_list="" l_rss_list="" v_image="" l_image="" round line probe_list=""
   rm -f "$OUT/$tag"-*.png
   triangles="" mesh_mb="" texture_mb="" v_failed=0 l_failed=0
   for ((round = 1; round <= ROUNDS; ++round)); do
     [[ $round == 1 ]] && v_image=$OUT/$tag-valgus.png l_image=$OUT/$tag-llvmpipe.png || v_image="" l_image=""
+    probe_list+=" $(json_field "$("$PROBE")" memory_ms)"
     line=$(run_one valgus "$threads" "$scene" "$v_image" "$@")
     [[ -n $line ]] || v_failed=1
     v_list+=" $(json_field "$line" median_ms)"
@@ -87,6 +92,7 @@ measure() {
   done
   v_ms=$(median <<< "$v_list") l_ms=$(median <<< "$l_list") v_cpu=$(median <<< "$v_cpu_list")
   v_rss=$(median <<< "$v_rss_list") l_rss=$(median <<< "$l_rss_list")
+  probe_ms=$(median <<< "$probe_list") all_probes+=" $probe_list"
   psnr="" off=""
   if [[ -f $OUT/$tag-valgus.png && -f $OUT/$tag-llvmpipe.png ]]; then
     line=$("$COMPARE" "$OUT/$tag-valgus.png" "$OUT/$tag-llvmpipe.png" --diff "$OUT/$tag-diff.png") || line=""
@@ -114,8 +120,8 @@ date=$(date -u '+%Y-%m-%d %H:%M UTC')
 commit=$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)
 renderer=""
 declare -A valgus_ms llvmpipe_ms valgus_cpu  # by "scene threads", for the thread-scaling table
-table="| scene | threads | triangles | valgus ms | llvmpipe ms | ratio | PSNR dB | % off > 2/255 | valgus RSS MB | llvmpipe RSS MB | RSS budget MB |
-|---|---|---|---|---|---|---|---|---|---|---|"
+table="| scene | threads | triangles | valgus ms | llvmpipe ms | ratio | PSNR dB | % off > 2/255 | valgus RSS MB | llvmpipe RSS MB | RSS budget MB | probe ms |
+|---|---|---|---|---|---|---|---|---|---|---|---|"
 for scene in "${SCENES[@]}"; do
   for threads in 2 1; do
     echo "run.sh: $scene, $threads thread(s)" >&2
@@ -123,6 +129,7 @@ for scene in "${SCENES[@]}"; do
     valgus_ms["$scene $threads"]=$v_ms llvmpipe_ms["$scene $threads"]=$l_ms valgus_cpu["$scene $threads"]=$v_cpu
     row="| $scene | $threads | ${triangles:-n/a} | $(fmt "$v_ms" 2) | $(fmt "$l_ms" 2) | $(ratio "$l_ms" "$v_ms") |"
     row+=" $(db "$psnr") | $(fmt "$off" 4) | $(fmt "$v_rss") | $(fmt "$l_rss") | $(budget "$mesh_mb" 1920 1080 "$texture_mb") |"
+    row+=" $(fmt "$probe_ms") |"
     table+=$'\n'"$row"
     echo "$row"
   done
@@ -130,14 +137,14 @@ done
 
 # 4x multisampling on both sides (issue 11): valgus --msaa 4 against llvmpipe
 # drawing into 4-sample targets resolved by a blit, both timed with the resolve.
-msaa_table="| scene | threads | valgus 4x ms | llvmpipe 4x ms | ratio | PSNR dB | % off > 2/255 | valgus RSS MB | llvmpipe RSS MB |
-|---|---|---|---|---|---|---|---|---|"
+msaa_table="| scene | threads | valgus 4x ms | llvmpipe 4x ms | ratio | PSNR dB | % off > 2/255 | valgus RSS MB | llvmpipe RSS MB | probe ms |
+|---|---|---|---|---|---|---|---|---|---|"
 for scene in "${SCENES[@]}"; do
   for threads in 2 1; do
     echo "run.sh: $scene, 4x MSAA, $threads thread(s)" >&2
     measure "$threads" "$ROOT/bench/scenes/$scene.json" "$scene-msaa4-t$threads" --msaa 4
     row="| $scene | $threads | $(fmt "$v_ms" 2) | $(fmt "$l_ms" 2) | $(ratio "$l_ms" "$v_ms") |"
-    row+=" $(db "$psnr") | $(fmt "$off" 4) | $(fmt "$v_rss") | $(fmt "$l_rss") |"
+    row+=" $(db "$psnr") | $(fmt "$off" 4) | $(fmt "$v_rss") | $(fmt "$l_rss") | $(fmt "$probe_ms") |"
     msaa_table+=$'\n'"$row"
     echo "$row"
   done
@@ -209,6 +216,17 @@ $res_table
 "
 fi
 
+# The probe over the whole run, and a warning when the core ran slowed for
+# more than a tenth of it (probes 20 % or more over the fastest).
+probe_note() {
+  tr ' ' '\n' <<< "$all_probes" | { grep -v '^$' || true; } | sort -g | awk '{ v[NR] = $1 } END {
+    if (NR == 0) exit
+    slow = 0; for (i = 1; i <= NR; ++i) if (v[i] >= 1.2 * v[1]) ++slow
+    printf "Over the run: fastest %.1f, median %.1f, slowest %.1f ms; %d of %d probes 20 %% or more over the fastest.", v[1], v[int((NR + 1) / 2)], v[NR], slow, NR
+    if (slow * 10 > NR) printf "\n- **The core ran slowed (another guest on it, most likely) in %d of %d rounds: the cells with a high probe ms understate valgus, whose kernels slow down more than llvmpipe in such phases.**", slow, NR
+  }'
+}
+
 # --- bench/results.md --------------------------------------------------------------
 results=$ROOT/bench/results.md
 cat > "$results.tmp" <<EOF
@@ -223,6 +241,8 @@ $(busy_note)
 - Each cell: median over $ROUNDS alternating runs of each program's median of $REPEAT timed frames.
   ratio = llvmpipe ms / valgus ms (how many times faster valgus is; the goal is >= 2).
   PSNR over the 8-bit sRGB images (goal >= 40 dB); % off = pixels with a channel more than 2 codes apart.
+- probe ms: \`bench/speed_probe\`'s memory loop before each valgus run, median over the cell's rounds
+  (lower is faster; docs/performance.md, "Machine speed probe"). $(probe_note)
 
 ## Scenes at 1920x1080
 
