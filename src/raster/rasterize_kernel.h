@@ -379,7 +379,7 @@ struct SmallBatch {
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
   // Gouraud lanes: their entries' colour planes (TileEntry::color, r g b Q).
   alignas(64) float color_c[4][kBatch], color_gx[4][kBatch], color_gy[4][kBatch];
-  int box = 8;  // the side of the boxes: 8, or BatchBox(1) where that costs less
+  int box = 8;  // the side of the boxes: 8, or BatchBox(1) where that costs less (one sample only)
   std::uint64_t candidate = 0, fast = 0, back = 0, gouraud = 0;
 };
 
@@ -757,10 +757,11 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
       const int last_i = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, w[s])));
       const int last_j = hn::GetLane(hn::MaxOfLanes(di, hn::IfThenElseZero(fast, h[s])));
       std::uint32_t* words = &b.covered[s * kCells / 32][0];
-      hn::Store(kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1], di, b.e1[s]);  // unbiased
-      hn::Store(kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2], di, b.e2[s]);
+      VI row1 = kSamples > 1 ? EdgeFunction(rx2, ry2, x0, y0, ox, oy) : u[1];  // unbiased
+      VI row2 = kSamples > 1 ? EdgeFunction(x0, y0, rx1, ry1, ox, oy) : u[2];
+      hn::Store(row1, di, b.e1[s]);
+      hn::Store(row2, di, b.e2[s]);
       VI row[3] = {e[0].e, e[1].e, e[2].e};
-      VI row1 = hn::Load(di, b.e1[s]), row2 = hn::Load(di, b.e2[s]);
       VI word = zero;  // the covered bits of rows j - j % kRowsPerWord to j
       for (int j = 0; j <= last_j; ++j) {
         const MI row_in = hn::Gt(h[s], hn::Set(di, j - 1));
@@ -890,10 +891,12 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           const ObjectFrame& o = *object.o;
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (int s = 0; s < (pattern ? pattern->count : 1); ++s)
-            won |= pattern ? DepthTest<BatchBox(2)>(b, s, l, rect, buf.samples.depth_plane(s), buf.samples.id_plane(s), id)
-                   : b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, rect, buf.depth, buf.id, id)
-                               : DepthTest<8>(b, s, l, rect, buf.depth, buf.id, id);
+          for (int s = 0; s < (pattern ? pattern->count : 1); ++s) {
+            float* depth = pattern ? buf.samples.depth_plane(s) : buf.depth;
+            std::uint32_t* ids = pattern ? buf.samples.id_plane(s) : buf.id;
+            won |= b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, rect, depth, ids, id)
+                             : DepthTest<8>(b, s, l, rect, depth, ids, id);
+          }
           if (!won) continue;
           const bool back = b.back & bit;
           TileEntry& e = buf.entries.emplace_back();
