@@ -52,6 +52,9 @@ ln -sfn "$MESHES" "$ROOT/bench/scenes/generated"
 run_one() {
   local who=$1 threads=$2 scene=$3 image=$4; shift 4
   local log=$OUT/$(basename "$scene" .json)-$who-t$threads.log output=()
+  # valgus always writes its image (after the timed frames): without IMAGE
+  # into a scratch file here, not as SCENE.png in the current folder.
+  [[ $who == valgus && -z $image ]] && image=$OUT/scratch-valgus.png
   [[ -n $image ]] && output=(-o "$image")
   local line
   if [[ $who == valgus ]]; then
