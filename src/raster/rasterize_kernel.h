@@ -409,7 +409,7 @@ struct ObjectCursor {
 };
 
 // Software prefetch ahead of the batch loop, in two stages (docs/performance.md,
-// row 51): the entries two batches ahead have their triangles' vertex indices
+// rows 51 and 58): the entries two batches ahead have their triangles' vertex indices
 // fetched, and those one batch ahead (whose indices are then in cache) their
 // window vertices and what their pixels will read in the resolve (Gouraud
 // colours, Phong positions and normals, flat positions). A tile's entries
@@ -418,7 +418,15 @@ struct ObjectCursor {
 // walks the bin with its own reader and object cursor.
 class Lookahead {
  public:
-  Lookahead(const Frame& f, const SetupChunk& chunk) : f_(f), indices_(f, chunk), vertices_(f, chunk) {}
+  Lookahead(const Frame& f, const SetupChunk& chunk)
+      : f_(f),
+        indices_(f, chunk),
+        vertices_(f, chunk),
+        screen_(f.screen.data()),
+        colour_(f.color_front.values.data()),
+        colour_first_(f.color_front.first),
+        normal_(f.world_normal.data()),
+        position_(f.world_position.empty() ? nullptr : f.world_position.data()) {}
 
   void indices(const std::vector<std::uint32_t>& bin, std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
@@ -429,17 +437,6 @@ class Lookahead {
     }
   }
 
-  // Only inside the array: a depth-only frame, for one, has no positions.
-  template <typename T>
-  static void prefetch(const std::vector<T>& v, std::uint32_t i) {
-    if (i < v.size()) __builtin_prefetch(v.data() + i);
-  }
-  // What only the resolve reads, after the whole tile is rasterized: into L2.
-  template <typename T>
-  static void prefetch_l2(const std::vector<T>& v, std::uint32_t i) {
-    if (i < v.size()) __builtin_prefetch(v.data() + i, 0, 2);
-  }
-
   void vertices(const std::vector<std::uint32_t>& bin, std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
       if (bin[i] & kClippedBit) continue;
@@ -447,12 +444,19 @@ class Lookahead {
       vertex_object_.at(f_, at.object);
       const ObjectFrame& o = *vertex_object_.o;
       const glm::uvec3 tri = o.vertex_base + vertex_object_.triangles[at.triangle];
+      // What only the resolve reads, after the whole tile is rasterized,
+      // into L2 (the third argument). The vertex stage sizes each array for
+      // the shading modes that read it (Frame), so a vertex of a mode is
+      // always inside its arrays, except for positions in a depth-only
+      // frame, which has none.
       for (int k = 0; k < 3; ++k) {
-        prefetch(f_.screen, tri[k]);
+        __builtin_prefetch(screen_ + tri[k]);
         switch (o.shading) {
-          case ShadingMode::gouraud: prefetch(f_.color_front.values, tri[k] - f_.color_front.first); break;
-          case ShadingMode::phong: prefetch_l2(f_.world_normal, tri[k]); [[fallthrough]];
-          case ShadingMode::flat: prefetch_l2(f_.world_position, tri[k]); break;
+          case ShadingMode::gouraud: __builtin_prefetch(colour_ + (tri[k] - colour_first_)); break;
+          case ShadingMode::phong: __builtin_prefetch(normal_ + tri[k], 0, 2); [[fallthrough]];
+          case ShadingMode::flat:
+            if (position_) __builtin_prefetch(position_ + tri[k], 0, 2);
+            break;
         }
       }
     }
@@ -462,6 +466,10 @@ class Lookahead {
   const Frame& f_;
   BinReader indices_, vertices_;
   ObjectCursor index_object_, vertex_object_;
+  const ScreenVertex* screen_;
+  const glm::vec3* colour_;  // Gouraud vertex v's colour at v - colour_first_
+  std::uint32_t colour_first_;
+  const glm::vec3 *normal_, *position_;
 };
 
 HWY_INLINE std::uint64_t Bits(DI di, MI m) {
