@@ -511,13 +511,19 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rec
     const auto [e1, e2] = edge(i, j);
     return b.z0[l] + float(e1) * b.dz1[l] + float(e2) * b.dz2[l];
   };
+  // The covered bits two words at a time (an 8 x 8 box's all at once).
+  static_assert(kWords % 2 == 0);
+  std::uint64_t pairs[kWords / 2];
   int count = 0;
-  for (int w = 0; w < kWords; ++w) count += std::popcount(words[w * kBatch + l]);
+  for (int w = 0; w < kWords; w += 2) {
+    pairs[w / 2] = words[w * kBatch + l] | std::uint64_t(words[(w + 1) * kBatch + l]) << 32;
+    count += std::popcount(pairs[w / 2]);
+  }
   bool won = false;
   if (HWY_TARGET > HWY_AVX2 || count <= 3) {
-    for (int w = 0; w < kWords; ++w)
-      for (std::uint32_t bits = words[w * kBatch + l]; bits; bits &= bits - 1) {
-        const int q = 32 * w + std::countr_zero(bits), i = q % kBox, j = q / kBox;
+    for (int w = 0; w < kWords / 2; ++w)
+      for (std::uint64_t bits = pairs[w]; bits; bits &= bits - 1) {
+        const int q = 64 * w + std::countr_zero(bits), i = q % kBox, j = q / kBox;
         const int index = origin + j * kTileSize + i;
         const float z = kBox == 8 ? b.z[s * 64 + q][l] : depth_at(i, j);
         if (z < depth[index]) {
