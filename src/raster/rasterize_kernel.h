@@ -363,14 +363,15 @@ struct SmallBatch {
   int count;
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
-  // Per sample s: the box's first pixel, whether the sample of pixel
+  // Per sample s: the box's first pixel (x0, y0) as its index in the tile's
+  // planes, whether the sample of pixel
   // (x0 + q % box, y0 + q / box) is inside (bit s * box^2 + q of the
   // covered words), and the unbiased edge values E1, E2 at the sample of
   // the first pixel, from which the depth test recomputes the depths,
   // z0 + float(E1) dz1 + float(E2) dz2, with the steps of E1 and E2.
   // Boxes of 8 x 8 also store the depths, at z[s * 64 + q]: a triangle of
   // a few covered centres reads them instead of recomputing them.
-  alignas(64) std::int32_t x0[kBatchSamples][kBatch], y0[kBatchSamples][kBatch];
+  alignas(64) std::int32_t origin[kBatchSamples][kBatch];
   alignas(64) std::uint32_t covered[kBatchWords][kBatch];
   alignas(64) float z[kBatchSamples * 64][kBatch];
   alignas(64) std::int32_t e1[kBatchSamples][kBatch], e2[kBatchSamples][kBatch];
@@ -492,12 +493,11 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 // row of 16 stored depths lies in 16 cache lines (its gather was the batch's
 // longest wait on the big sphere), and storing 256 per lane cost more.
 template <int kBox>
-HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, const TileRect& rect, float* depth, std::uint32_t* ids,
-                          std::uint32_t id) {
+HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::uint32_t* ids, std::uint32_t id) {
   constexpr int kWords = kBox * kBox / 32, kRowsPerWord = 32 / kBox;
   constexpr std::uint32_t kRowMask = (std::uint64_t(1) << kBox) - 1;
   const std::uint32_t* words = &b.covered[s * kWords][0];  // word w of lane l: words[w * kBatch + l]
-  const int origin = (b.y0[s][l] - rect.y0) * kTileSize + (b.x0[s][l] - rect.x0);
+  const int origin = b.origin[s][l];
   // E1 and E2 at centre (i, j) of the box as SmallTriangles' planes give
   // them (in wrapping 32-bit arithmetic, exact within the box), and the
   // depth there.
@@ -757,8 +757,9 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
     constexpr int kBox = decltype(box)::value, kCells = kBox * kBox, kRowsPerWord = 32 / kBox;
     static_assert(kCells * kSamples <= kBatchCells);
     for (int s = 0; s < samples; ++s) {
-      hn::Store(bx0[s], di, b.x0[s]);
-      hn::Store(by0[s], di, b.y0[s]);
+      hn::Store(hn::Add(hn::Mul(hn::Sub(by0[s], hn::Set(di, rect.y0)), hn::Set(di, kTileSize)),
+                        hn::Sub(bx0[s], hn::Set(di, rect.x0))),
+                di, b.origin[s]);
       // Edge values at the sample of the box's first pixel (the moved
       // triangle's at its centre; the fill rule's bias is the same).
       const VI ox = hn::Add(hn::ShiftLeft<kSubpixelBits>(bx0[s]), hn::Set(di, kSubpixel / 2 + sx[s]));
@@ -908,8 +909,7 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           for (int s = 0; s < (pattern ? pattern->count : 1); ++s) {
             float* depth = pattern ? buf.samples.depth_plane(s) : buf.depth;
             std::uint32_t* ids = pattern ? buf.samples.id_plane(s) : buf.id;
-            won |= b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, rect, depth, ids, id)
-                             : DepthTest<8>(b, s, l, rect, depth, ids, id);
+            won |= b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, depth, ids, id) : DepthTest<8>(b, s, l, depth, ids, id);
           }
           if (!won) continue;
           const bool back = b.back & bit;
