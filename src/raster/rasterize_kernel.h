@@ -363,11 +363,11 @@ struct SmallBatch {
   int count;
   BinReader::Located at[kBatch];
   alignas(64) std::int32_t vertex[3][kBatch];  // frame vertex indices, mesh order
-  // Per sample s: the box's first pixel (x0, y0) as its index in the tile's
-  // planes, whether the sample of pixel
-  // (x0 + q % box, y0 + q / box) is inside (bit s * box^2 + q of the
-  // covered words), and the unbiased edge values E1, E2 at the sample of
-  // the first pixel, from which the depth test recomputes the depths,
+  // Per sample s: the box's first pixel (x0, y0), stored as its index in
+  // the tile's planes, whether the sample of pixel (x0 + q % box,
+  // y0 + q / box) is inside (bit s * box^2 + q of the covered words), and
+  // the unbiased edge values E1, E2 at the sample of the first pixel, from
+  // which the depth test recomputes the depths,
   // z0 + float(E1) dz1 + float(E2) dz2, with the steps of E1 and E2.
   // Boxes of 8 x 8 also store the depths, at z[s * 64 + q]: a triangle of
   // a few covered centres reads them instead of recomputing them.
@@ -410,13 +410,13 @@ struct ObjectCursor {
 };
 
 // Software prefetch ahead of the batch loop, in two stages (docs/performance.md,
-// rows 51 and 58): the entries two batches ahead have their triangles' vertex indices
-// fetched, and those one batch ahead (whose indices are then in cache) their
-// window vertices and what their pixels will read in the resolve (Gouraud
-// colours, Phong positions and normals, flat positions). A tile's entries
-// name triangles all over the mesh and frame arrays, and this machine's
-// memory latency (~180 ns) is what the batch otherwise waits for. Each stage
-// walks the bin with its own reader and object cursor.
+// rows 51 and 58): the entries two batches ahead have their triangles' vertex
+// indices fetched, and those one batch ahead (whose indices are then in
+// cache) their window vertices and what their pixels will read in the
+// resolve (Gouraud colours, Phong positions and normals, flat positions).
+// A tile's entries name triangles all over the mesh and frame arrays, and
+// this machine's memory latency (~180 ns) is what the batch otherwise waits
+// for. Each stage walks the bin with its own reader and object cursor.
 class Lookahead {
  public:
   Lookahead(const Frame& f, const SetupChunk& chunk)
