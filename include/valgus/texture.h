@@ -68,16 +68,38 @@ enum class TexelStorage {
   rgba8,
 };
 
-// One level of the mip chain: width * height texels, row-major, row 0 is the
-// image's first (top) row, texel (i, j) has its centre at
+// One level of the mip chain: width * height texels, row 0 is the image's
+// first (top) row, texel (i, j) has its centre at
 // uv = ((i + 1/2) / width, (j + 1/2) / height). Only the vector of the
-// texture's storage is filled.
+// texture's storage is filled: `texels` row-major, `rgba8` as rgba8_index()
+// places them.
 struct TextureLevel {
   int width = 0;
   int height = 0;
   std::vector<float> texels;
   std::vector<std::uint32_t> rgba8;
 };
+
+// Where texel (i, j) of a width x height level lies in `rgba8`: in blocks of
+// 4 x 4 texels, 64 bytes, one cache line each (the blocks row by row, a
+// block's texels row by row) where both sizes are multiples of 4, else
+// row-major. A bilinear footprint's four texels then share one line in 9
+// cases of 16 (never in rows of texels), and a tile's pixels walking the
+// texture in any direction stay within fewer lines (docs/design.md, "Texel
+// formats").
+// The index is the sum of a row's part and a column's part, so that a loop
+// over a row computes the first once.
+constexpr bool rgba8_blocked(int width, int height) { return width % 4 == 0 && height % 4 == 0; }
+constexpr std::size_t rgba8_row(int width, int height, int j) {
+  if (!rgba8_blocked(width, height)) return std::size_t(j) * std::size_t(width);
+  return std::size_t(j >> 2) * std::size_t(width >> 2) * 16 + std::size_t(j & 3) * 4;
+}
+constexpr std::size_t rgba8_column(bool blocked, int i) {
+  return blocked ? std::size_t(i >> 2) * 16 + std::size_t(i & 3) : std::size_t(i);
+}
+constexpr std::size_t rgba8_index(int width, int height, int i, int j) {
+  return rgba8_row(width, height, j) + rgba8_column(rgba8_blocked(width, height), i);
+}
 
 struct Texture {
   std::string source;  // file path, or "model.gltf: images[2]", for messages

@@ -95,17 +95,22 @@ Texture make_texture(const DecodedImage& image, TextureEncoding encoding, const 
   codes.rgba8 = code_storage(std::size_t(image.width) * image.height);
   const int n = image.channels;
   const std::uint8_t* c = image.samples.data();
-  for (std::size_t i = 0; i < codes.rgba8.size(); ++i, c += n) {
-    if (n == 1) codes.rgba8[i] = pack_rgba8(c[0], c[0], c[0], 255);
-    else if (n == 2) codes.rgba8[i] = pack_rgba8(c[0], c[0], c[0], c[1]);
-    else if (n == 3) codes.rgba8[i] = pack_rgba8(c[0], c[1], c[2], 255);
-    else codes.rgba8[i] = pack_rgba8(c[0], c[1], c[2], c[3]);
+  const bool blocked = rgba8_blocked(image.width, image.height);
+  for (int j = 0; j < image.height; ++j) {
+    std::uint32_t* row = codes.rgba8.data() + rgba8_row(image.width, image.height, j);
+    for (int i = 0; i < image.width; ++i, c += n) {
+      std::uint32_t& code = row[rgba8_column(blocked, i)];
+      if (n == 1) code = pack_rgba8(c[0], c[0], c[0], 255);
+      else if (n == 2) code = pack_rgba8(c[0], c[0], c[0], c[1]);
+      else if (n == 3) code = pack_rgba8(c[0], c[1], c[2], 255);
+      else code = pack_rgba8(c[0], c[1], c[2], c[3]);
+    }
   }
   texture.levels.push_back(std::move(codes));
   if (uses_mipmaps(sampler.min)) {
     while (level.width > 1 || level.height > 1) {
       level = next_mip_level(level, n);
-      texture.levels.push_back({level.width, level.height, {}, encode_rgba8(level.texels, n, encoding)});
+      texture.levels.push_back({level.width, level.height, {}, encode_rgba8(level, n, encoding)});
     }
   }
   return texture;

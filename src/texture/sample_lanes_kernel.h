@@ -162,9 +162,20 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
   const VI i0 = Wrap(i, l.width, sampler.wrap_s), i1 = Wrap(hn::Add(i, step), l.width, sampler.wrap_s);
   int shift = 0;
   while ((1 << shift) < l.width) ++shift;
-  const VI row0 = hn::ShiftLeftSame(Wrap(j, l.height, sampler.wrap_t), shift);
-  const VI row1 = hn::ShiftLeftSame(Wrap(hn::Add(j, step), l.height, sampler.wrap_t), shift);
-  const VI k00 = hn::Add(row0, i0), k10 = hn::Add(row0, i1), k01 = hn::Add(row1, i0), k11 = hn::Add(row1, i1);
+  const VI j0 = Wrap(j, l.height, sampler.wrap_t), j1 = Wrap(hn::Add(j, step), l.height, sampler.wrap_t);
+  // rgba8_index() for a power-of-two level: in 4 x 4 blocks, (j / 4)
+  // (width / 4) 16 + (j % 4) 4 from the row, (i / 4) 16 + i % 4 from the
+  // column; row-major below 4 texels in either size.
+  const bool blocked = rgba8_blocked(l.width, l.height);
+  const VI three = hn::Set(di, 3);
+  const auto row = [&](VI y) {
+    return blocked ? hn::Or(hn::ShiftLeftSame(hn::ShiftRight<2>(y), shift + 2), hn::ShiftLeft<2>(hn::And(y, three)))
+                   : hn::ShiftLeftSame(y, shift);
+  };
+  const auto column = [&](VI x) { return blocked ? hn::Or(hn::ShiftLeft<4>(hn::ShiftRight<2>(x)), hn::And(x, three)) : x; };
+  const VI row0 = row(j0), row1 = row(j1), column0 = column(i0), column1 = column(i1);
+  const VI k00 = hn::Add(row0, column0), k10 = hn::Add(row0, column1), k01 = hn::Add(row1, column0),
+           k11 = hn::Add(row1, column1);
   // Every map's texel words first, then their decoding: the gathers of all
   // maps are then in flight together (they wait for memory; the decoding
   // after them for nothing).

@@ -114,8 +114,8 @@ glm::vec4 sample_rgba8(const Texture& texture, const TexelFootprint& f) {
   const float* a = tables.linear;
   return sample_levels(f, [&](int d) {
     const TextureLevel& l = texture.levels[d];
-    return [data = l.rgba8.data(), width = std::size_t(l.width), rgb, a](int i, int j) {
-      const std::uint32_t t = data[std::size_t(j) * width + i];
+    return [data = l.rgba8.data(), width = l.width, height = l.height, rgb, a](int i, int j) {
+      const std::uint32_t t = data[rgba8_index(width, height, i, j)];
       return glm::vec4(rgb[t & 0xff], rgb[(t >> 8) & 0xff], rgb[(t >> 16) & 0xff], a[t >> 24]);
     };
   });

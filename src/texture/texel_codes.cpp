@@ -41,19 +41,24 @@ const TexelCodeTables& texel_code_tables() {
   return tables;
 }
 
-std::vector<std::uint32_t> encode_rgba8(const std::vector<float>& texels, int channels, TextureEncoding encoding) {
+std::vector<std::uint32_t> encode_rgba8(const TextureLevel& level, int channels, TextureEncoding encoding) {
+  const std::vector<float>& texels = level.texels;
   const std::size_t count = texels.size() / channels;
   std::vector<std::uint32_t> codes = code_storage(count);
   const bool srgb = encoding == TextureEncoding::srgb, has_alpha = channels == 2 || channels == 4;
   const int colour = has_alpha ? channels - 1 : channels;
   const SrgbCodeTable& srgb_code = srgb_code_table();  // srgb_encode_8bit's table, looked up once
   const auto colour_code = [&](float v) { return srgb ? unsigned(srgb_code(v)) : linear_code(v); };
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      const float* t = texels.data() + i * channels;
-      const unsigned red = colour_code(t[0]);
-      const unsigned green = colour == 3 ? colour_code(t[1]) : red, blue = colour == 3 ? colour_code(t[2]) : red;
-      codes[i] = pack_rgba8(red, green, blue, has_alpha ? linear_code(t[channels - 1]) : 255u);
+  const bool blocked = rgba8_blocked(level.width, level.height);
+  tbb::parallel_for(tbb::blocked_range<int>(0, level.height, 16), [&](const tbb::blocked_range<int>& rows) {
+    for (int j = rows.begin(); j < rows.end(); ++j) {
+      std::uint32_t* row = codes.data() + rgba8_row(level.width, level.height, j);
+      for (int i = 0; i < level.width; ++i) {
+        const float* t = texels.data() + (std::size_t(j) * level.width + i) * channels;
+        const unsigned red = colour_code(t[0]);
+        const unsigned green = colour == 3 ? colour_code(t[1]) : red, blue = colour == 3 ? colour_code(t[2]) : red;
+        row[rgba8_column(blocked, i)] = pack_rgba8(red, green, blue, has_alpha ? linear_code(t[channels - 1]) : 255u);
+      }
     }
   });
   return codes;

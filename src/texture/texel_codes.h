@@ -28,15 +28,17 @@ inline std::uint32_t pack_rgba8(unsigned r, unsigned g, unsigned b, unsigned a) 
 
 // `count` words for a level's codes, asked to be backed by 2 MiB pages
 // where the system allows it (Linux: madvise(MADV_HUGEPAGE) before the
-// first touch): a 2048-wide level's rows are 8 KiB apart, so with 4 KiB
-// pages every texel row a bilinear footprint reads is another TLB entry.
+// first touch): a 2048-wide level's rows of 4 x 4 blocks are 32 KiB apart,
+// so with 4 KiB pages a footprint that crosses a block row is two TLB
+// entries, and a tile's walk down the texture a new one every 4 texels.
 // A hint: the codes are the same either way.
 std::vector<std::uint32_t> code_storage(std::size_t count);
 
-// A float level (`channels` floats a texel, linear light) as rgba8 codes:
-// RGB of sRGB textures encoded exactly (srgb_encode_8bit: the nearest code
-// of the curve), linear RGB and alpha as round(255 clamp(v, 0, 1)); grey
-// spread over RGB, alpha 255 where there is none.
-std::vector<std::uint32_t> encode_rgba8(const std::vector<float>& texels, int channels, TextureEncoding encoding);
+// A float level's texels (`channels` floats a texel, linear light) as rgba8
+// codes in rgba8_index() order: RGB of sRGB textures encoded exactly
+// (srgb_encode_8bit: the nearest code of the curve), linear RGB and alpha
+// as round(255 clamp(v, 0, 1)); grey spread over RGB, alpha 255 where there
+// is none.
+std::vector<std::uint32_t> encode_rgba8(const TextureLevel& level, int channels, TextureEncoding encoding);
 
 }  // namespace valgus

@@ -137,5 +137,39 @@ TEST(TextureMipmap, OddSizesKeepEveryTexel) {
   EXPECT_FLOAT_EQ(next_mip_level(l13, 1).texels[0], 6.0f);
 }
 
+// rgba8 levels in 4 x 4 blocks of one cache line (include/valgus/texture.h,
+// rgba8_index): positions worked by hand, then a 16 x 16 image whose codes
+// name their texel (each 2 x 2 square one code, so that its level 1, 8 x 8
+// and also blocked, holds exactly those codes): each code sits at its
+// block position in the vector, and texel() reads it back at (i, j).
+TEST(TextureMipmap, Rgba8LevelsInFourByFourBlocks) {
+  EXPECT_EQ(rgba8_index(8, 8, 3, 0), 3u);
+  EXPECT_EQ(rgba8_index(8, 8, 0, 1), 4u);
+  EXPECT_EQ(rgba8_index(8, 8, 4, 0), 16u);   // the second block
+  EXPECT_EQ(rgba8_index(8, 8, 0, 4), 32u);   // the third: the second block row
+  EXPECT_EQ(rgba8_index(8, 8, 5, 6), 57u);   // block 3, row 2, column 1: 48 + 8 + 1
+  EXPECT_EQ(rgba8_index(12, 8, 9, 5), 85u);  // 3 blocks a row: block 5 = 80, + 4 + 1
+  EXPECT_EQ(rgba8_index(6, 4, 5, 3), 23u);   // 6 wide: row-major
+  EXPECT_EQ(rgba8_index(8, 2, 7, 1), 15u);   // 2 high: row-major
+  const auto code = [](int i, int j) { return 3 * ((i >> 1) + 8 * (j >> 1)); };
+  std::vector<std::uint8_t> codes(16 * 16);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) codes[std::size_t(j) * 16 + i] = static_cast<std::uint8_t>(code(i, j));
+  Sampler mipmapped;
+  mipmapped.min = MinFilter::linear_mipmap_linear;
+  const Texture t = make_texture(codes_image(16, 16, 1, codes), TextureEncoding::linear, mipmapped, "blocks");
+  ASSERT_EQ(t.storage, TexelStorage::rgba8);
+  ASSERT_GE(t.levels.size(), 2u);
+  for (int level = 0; level < 2; ++level) {
+    const int size = 16 >> level;
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        const int c = level == 0 ? code(i, j) : code(2 * i, 2 * j);
+        EXPECT_EQ(t.levels[level].rgba8[rgba8_index(size, size, i, j)] & 0xffu, unsigned(c)) << level << " " << i << " " << j;
+        EXPECT_EQ(texel(t, level, i, j).x, float(c / 255.0)) << level << " " << i << " " << j;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace valgus
