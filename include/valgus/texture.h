@@ -85,8 +85,9 @@ struct TextureLevel {
 // block's texels row by row) where both sizes are multiples of 4, else
 // row-major. A bilinear footprint's four texels then share one line in 9
 // cases of 16 (never in rows of texels), and a tile's pixels walking the
-// texture in any direction stay within fewer lines (docs/design.md, "Texel
-// formats").
+// texture in any direction stay within fewer lines (docs/design.md, "rgba8
+// texels in 4 x 4 blocks").
+//
 // The index is the sum of a row's part and a column's part, so that a loop
 // over a row computes the first once.
 constexpr bool rgba8_blocked(int width, int height) { return width % 4 == 0 && height % 4 == 0; }
