@@ -494,8 +494,8 @@ HWY_INLINE std::uint64_t Bits(DI di, MI m) {
 // longest wait on the big sphere), and storing 256 per lane cost more.
 template <int kBox>
 HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::uint32_t* ids, std::uint32_t id) {
-  constexpr int kWords = kBox * kBox / 32, kRowsPerWord = 32 / kBox;
-  constexpr std::uint32_t kRowMask = (std::uint64_t(1) << kBox) - 1;
+  constexpr int kWords = kBox * kBox / 32, kRowsPerPair = 64 / kBox;
+  constexpr std::uint64_t kRowMask = (std::uint64_t(1) << kBox) - 1;
   const std::uint32_t* words = &b.covered[s * kWords][0];  // word w of lane l: words[w * kBatch + l]
   const int origin = b.origin[s][l];
   // E1 and E2 at centre (i, j) of the box as SmallTriangles' planes give
@@ -511,7 +511,8 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
     const auto [e1, e2] = edge(i, j);
     return b.z0[l] + float(e1) * b.dz1[l] + float(e2) * b.dz2[l];
   };
-  // The covered bits two words at a time (an 8 x 8 box's all at once).
+  // The covered bits two words at a time (an 8 x 8 box's all at once), for
+  // both ways of testing them.
   static_assert(kWords % 2 == 0);
   std::uint64_t pairs[kWords / 2];
   int count = 0;
@@ -545,11 +546,11 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
   const auto vz0 = hn::Set(d, b.z0[l]), vdz1 = hn::Set(d, b.dz1[l]), vdz2 = hn::Set(d, b.dz2[l]);
   const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
   const auto vid = hn::Set(du, id);
-  for (int w = 0; w < kWords; ++w) {
-    const std::uint32_t bits = words[w * kBatch + l];
-    for (int r = 0; r < kRowsPerWord && bits >> (kBox * r); ++r) {
-      const int j = w * kRowsPerWord + r;
-      const std::uint32_t row = (bits >> (kBox * r)) & kRowMask;
+  for (int w = 0; w < kWords / 2; ++w) {
+    const std::uint64_t bits = pairs[w];
+    for (int r = 0; r < kRowsPerPair && bits >> (kBox * r); ++r) {
+      const int j = w * kRowsPerPair + r;
+      const auto row = static_cast<std::uint32_t>((bits >> (kBox * r)) & kRowMask);
       for (int i = 0; row >> i; i += N) {
         const std::uint32_t in = (row >> i) & lane_bits;
         if (!in) continue;
