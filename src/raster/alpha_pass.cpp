@@ -156,9 +156,9 @@ void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& re
   alignas(64) float nx[kTileSize + shading::kBatchAlign], ny[kTileSize + shading::kBatchAlign],
       nz[kTileSize + shading::kBatchAlign];
   const int first = batch.count;
-  interpolate_phong_run({&e.planes, e.bary, frame.world_position.data(), frame.world_normal.data(), e.vertex, false,
-                         dx0, dy, n},
-                        batch.px + first, batch.py + first, batch.pz + first, nx, ny, nz);
+  const PhongRun run{&e.planes, e.bary, e.vertex, false, dx0, dy, n, 0};
+  interpolate_phong_runs(&run, 1, frame.world_position.data(), frame.world_normal.data(), batch.px + first,
+                         batch.py + first, batch.pz + first, nx, ny, nz);
   normalize_normals(nx, ny, nz, static_cast<std::size_t>(n));
   const glm::vec3 g = frame.shadows ? geometric_normal(frame, e) : glm::vec3(0);  // read by shadow rays only
   for (int k = 0; k < n; ++k) {

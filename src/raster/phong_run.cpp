@@ -5,16 +5,20 @@
 
 namespace valgus::raster {
 
-void interpolate_phong_run_avx512(const PhongRun&, float*, float*, float*, float*, float*, float*);
-void interpolate_phong_run_avx2(const PhongRun&, float*, float*, float*, float*, float*, float*);
-void interpolate_phong_run_baseline(const PhongRun&, float*, float*, float*, float*, float*, float*);
+void interpolate_phong_runs_avx512(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*,
+                                    float*, float*, float*, float*);
+void interpolate_phong_runs_avx2(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*,
+                                    float*, float*, float*, float*);
+void interpolate_phong_runs_baseline(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*,
+                                    float*, float*, float*, float*);
 void normalize_normals_avx512(float*, float*, float*, std::size_t);
 void normalize_normals_avx2(float*, float*, float*, std::size_t);
 void normalize_normals_baseline(float*, float*, float*, std::size_t);
 
 namespace {
 
-using Copy = void (*)(const PhongRun&, float*, float*, float*, float*, float*, float*);
+using Copy = void (*)(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*, float*, float*, float*,
+                      float*);
 using NormalizeCopy = void (*)(float*, float*, float*, std::size_t);
 
 template <typename F>
@@ -28,9 +32,11 @@ F choose(F avx512, F avx2, F baseline) {
 
 }  // namespace
 
-void interpolate_phong_run(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
-  static const Copy copy = choose(interpolate_phong_run_avx512, interpolate_phong_run_avx2, interpolate_phong_run_baseline);
-  copy(run, px, py, pz, nx, ny, nz);
+void interpolate_phong_runs(const PhongRun* runs, std::size_t n, const glm::vec3* positions, const glm::vec3* normals,
+                            float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
+  static const Copy copy =
+      choose(interpolate_phong_runs_avx512, interpolate_phong_runs_avx2, interpolate_phong_runs_baseline);
+  copy(runs, n, positions, normals, px, py, pz, nx, ny, nz);
 }
 
 void normalize_normals(float* nx, float* ny, float* nz, std::size_t count) {

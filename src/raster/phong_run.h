@@ -24,18 +24,24 @@ namespace valgus::raster {
 
 struct PhongRun {
   const BaryPlanes* planes;
-  const ClipBary* bary;                    // nullptr if not clipped
-  const glm::vec3 *positions, *normals;    // per frame vertex: world position, normal
-  const std::uint32_t* vertex;             // the original triangle's three vertices
-  bool back_face;                          // its normals turn over
-  int dx, dy;                              // the run's first pixel, from the tile's first pixel
-  int count;                               // pixels in the run
+  const ClipBary* bary;         // nullptr if not clipped
+  const std::uint32_t* vertex;  // the original triangle's three vertices
+  bool back_face;               // its normals turn over
+  int dx, dy;                   // the run's first pixel, from the tile's first pixel
+  int count;                    // pixels in the run
+  int first;                    // where its pixels go in the output arrays
 };
 
-// Writes pixel j < count of the run to px[j] ... nz[j], the normal not yet
-// of unit length. The arrays may be written up to round_up_to_batch(count)
-// elements (whole vectors).
-void interpolate_phong_run(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz);
+// For each of the n runs, in order, writes pixel j < count of the run to
+// px[first + j] ... nz[first + j], the normal not yet of unit length, from
+// the frame's vertex positions and normals. A run may write up to
+// round_up_to_batch(count) elements from its first (whole vectors): runs
+// given in increasing order of first, each one's excess is overwritten by
+// the runs after it. One call for a batch of runs: per run of 2-3 pixels,
+// a call through the instruction-set dispatch cost about a third of the
+// run's interpolation.
+void interpolate_phong_runs(const PhongRun* runs, std::size_t n, const glm::vec3* positions, const glm::vec3* normals,
+                            float* px, float* py, float* pz, float* nx, float* ny, float* nz);
 
 // n_i = n_i (1 / sqrt((x x + y y) + z z)) for i < count, glm::normalize's
 // operations; the arrays hold round_up_to_batch(count) elements.

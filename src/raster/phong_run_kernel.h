@@ -26,16 +26,16 @@ HWY_INLINE V Blend3(V b0, V b1, V b2, float a0, float a1, float a2) {
 }
 
 template <bool kClipped>
-void InterpolateRun(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
+HWY_INLINE void InterpolateRun(const PhongRun& run, const glm::vec3* positions, const glm::vec3* normals, float* px,
+                               float* py, float* pz, float* nx, float* ny, float* nz) {
   const D d;
   const std::size_t N = hn::Lanes(d);
   const BaryPlanes& q = *run.planes;
   const V fy = hn::Set(d, float(run.dy)), one = hn::Set(d, 1.0f);
-  const glm::vec3 p[3] = {run.positions[run.vertex[0]], run.positions[run.vertex[1]], run.positions[run.vertex[2]]};
+  const glm::vec3 p[3] = {positions[run.vertex[0]], positions[run.vertex[1]], positions[run.vertex[2]]};
   // A back face's normal turns over (negating each vertex's term first is exact).
   const float sign = run.back_face ? -1.0f : 1.0f;
-  const glm::vec3 n[3] = {sign * run.normals[run.vertex[0]], sign * run.normals[run.vertex[1]],
-                          sign * run.normals[run.vertex[2]]};
+  const glm::vec3 n[3] = {sign * normals[run.vertex[0]], sign * normals[run.vertex[1]], sign * normals[run.vertex[2]]};
   for (int j = 0; j < run.count; j += static_cast<int>(N)) {
     const V fx = hn::Iota(d, float(run.dx + j));  // exact: small integers
     // barycentrics(): q_k = c_k + gx_k fx + gy_k fy, b_k = q_k / (q0 + q1 + q2).
@@ -60,6 +60,18 @@ void InterpolateRun(const PhongRun& run, float* px, float* py, float* pz, float*
   }
 }
 
+void InterpolateRuns(const PhongRun* runs, std::size_t n, const glm::vec3* positions, const glm::vec3* normals,
+                     float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const PhongRun& run = runs[i];
+    const int f = run.first;
+    if (run.bary)
+      InterpolateRun<true>(run, positions, normals, px + f, py + f, pz + f, nx + f, ny + f, nz + f);
+    else
+      InterpolateRun<false>(run, positions, normals, px + f, py + f, pz + f, nx + f, ny + f, nz + f);
+  }
+}
+
 // glm::normalize: n * (1 / sqrt((x x + y y) + z z)), over whole batches:
 // all lanes of the widest vector.
 void NormalizeNormals(float* nx, float* ny, float* nz, std::size_t count) {
@@ -79,11 +91,9 @@ HWY_AFTER_NAMESPACE();
 
 namespace valgus::raster {
 
-void VALGUS_PHONG_RUN_ENTRY(const PhongRun& run, float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
-  if (run.bary)
-    HWY_NAMESPACE::InterpolateRun<true>(run, px, py, pz, nx, ny, nz);
-  else
-    HWY_NAMESPACE::InterpolateRun<false>(run, px, py, pz, nx, ny, nz);
+void VALGUS_PHONG_RUN_ENTRY(const PhongRun* runs, std::size_t n, const glm::vec3* positions, const glm::vec3* normals,
+                            float* px, float* py, float* pz, float* nx, float* ny, float* nz) {
+  HWY_NAMESPACE::InterpolateRuns(runs, n, positions, normals, px, py, pz, nx, ny, nz);
 }
 
 void VALGUS_NORMALIZE_ENTRY(float* nx, float* ny, float* nz, std::size_t count) {

@@ -261,35 +261,61 @@ int run_end(const std::uint32_t* ids, int x, int x1) {
   }
 }
 
+// out[k] = first + k for k < 16. Written out with vector instructions: GCC
+// turned the plain loop, inside the loop over a run's groups of 16, into
+// about 90 instructions of shuffles per run (a run is 2-3 pixels on a dense
+// mesh).
+void put_pixel_indices16(std::uint16_t* out, int first) {
+#if defined(__SSE2__)
+  const __m128i base = _mm_set1_epi16(static_cast<short>(first));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_add_epi16(base, _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7)));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 8),
+                   _mm_add_epi16(base, _mm_setr_epi16(8, 9, 10, 11, 12, 13, 14, 15)));
+#else
+  for (int k = 0; k < 16; ++k) out[k] = static_cast<std::uint16_t>(first + k);
+#endif
+}
+
+// Phong runs added to the batch whose interpolation waits until the batch
+// is flushed or the list is full: one kernel call for many runs.
+struct PendingRuns {
+  static constexpr int kCapacity = 64;
+  PhongRun run[kCapacity];
+  int count = 0;
+
+  void interpolate(const Frame& frame, PhongPoints& points) {
+    interpolate_phong_runs(run, static_cast<std::size_t>(count), frame.world_position.data(),
+                           frame.world_normal.data(), points.px, points.py, points.pz, points.nx, points.ny, points.nz);
+    count = 0;
+  }
+};
+
 // Adds the Phong pixels x0 <= x < x1 of row y, all won by entry e, to the
-// batch: world position and normal for the whole run at once (made unit
-// length batch-wide by flush)
+// batch: world position and normal for the whole run at once, when the
+// pending runs are interpolated, made unit length batch-wide by flush
 // (phong_run.h: the entry's planes and vertices read once, the same bits as
 // barycentrics(), interpolate() and glm::normalize() per pixel).
 void add_phong_run(const Frame& frame, const TileEntry& e, const TileRect& rect, int x0, int x1, int y,
-                   PhongPoints& points) {
-  const PhongRun run{&e.planes,   e.bary,       frame.world_position.data(), frame.world_normal.data(), e.vertex,
-                     e.back_face, x0 - rect.x0, y - rect.y0,                 x1 - x0};
-  const int first = points.count;
-  interpolate_phong_run(run, points.px + first, points.py + first, points.pz + first, points.nx + first,
-                        points.ny + first, points.nz + first);
+                   PhongPoints& points, PendingRuns& pending) {
+  if (pending.count == PendingRuns::kCapacity) pending.interpolate(frame, points);
+  const int first = points.count, dx = x0 - rect.x0, dy = y - rect.y0, count = x1 - x0;
+  pending.run[pending.count++] = {&e.planes, e.bary, e.vertex, e.back_face, dx, dy, count, first};
   // Whole groups of 16 (the array is padded): no branch on where the run ends.
-  const int pixel = run.dy * kTileSize + run.dx;
-  for (int j = 0; j < run.count; j += 16)
-    for (int k = 0; k < 16; ++k) points.pixel[first + j + k] = static_cast<std::uint16_t>(pixel + j + k);
+  const int pixel = dy * kTileSize + dx;
+  for (int j = 0; j < count; j += 16) put_pixel_indices16(points.pixel + first + j, pixel + j);
   // Shadow rays start off the triangle's plane (trace/ray_offset.h), so
   // they need its geometric normal, on the visible side.
   if (frame.shadows) {
     const glm::vec3 g = geometric_normal(frame, e);
-    for (int j = 0; j < run.count; ++j)
-      points.set_shadow(first + j, g, static_cast<std::uint32_t>(y * frame.width + x0 + j));
+    for (int j = 0; j < count; ++j) points.set_shadow(first + j, g, static_cast<std::uint32_t>(y * frame.width + x0 + j));
   }
-  points.count += run.count;
+  points.count += count;
 }
 
 template <typename Pixels>
-void flush(const Frame& frame, PhongPoints& points, Pixels& out) {
+void flush(const Frame& frame, PhongPoints& points, PendingRuns& pending, Pixels& out) {
   if (points.count == 0) return;
+  pending.interpolate(frame, points);
   normalize_normals(points.nx, points.ny, points.nz, static_cast<std::size_t>(points.count));
   light_batch(frame, points.material, points.batch(points.count), points);
   put_lit(points, out);
@@ -307,6 +333,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
   PhongPoints& phong = buf.phong;
   phong.count = 0;
   phong.material = ~0u;  // no batch yet, whatever the previous layer left
+  PendingRuns pending;
   bool textured = false;  // of phong.material, decided when the batch's material changes
   const bool all_plain =
       std::all_of(buf.entries.begin(), buf.entries.end(), [](const TileEntry& e) { return e.plain_color; });
@@ -345,7 +372,7 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
         continue;
       }
       if (entry.material != phong.material) {
-        flush(frame, phong, out);
+        flush(frame, phong, pending, out);
         phong.material = entry.material;
         textured = frame.materials[entry.material].textured;
       }
@@ -360,11 +387,11 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
       }
       // This pixel and the next ones of the row that the same entry won.
       const int end = run_end(ids, x, rect.x1);
-      add_phong_run(frame, entry, rect, x, end, y, phong);
+      add_phong_run(frame, entry, rect, x, end, y, phong, pending);
       x = end - 1;
     }
   }
-  flush(frame, phong, out);
+  flush(frame, phong, pending, out);
   flush_textured(frame, buf.textured, out);
   if (frame.stylised) stylise_tile(frame, buf, rect, out);
   // Multisampled tiles blend after their resolve (msaa_resolve.cpp: blend_samples).

@@ -43,10 +43,11 @@ TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
     }
     const int dx = int(rng() % kTileSize), dy = int(rng() % kTileSize);
     const int count = 1 + int(rng() % std::min(40, kTileSize - dx));
-    const PhongRun run{&e.planes, e.bary, positions.data(), normals.data(), e.vertex, e.back_face, dx, dy, count};
+    const PhongRun run{&e.planes, e.bary, e.vertex, e.back_face, dx, dy, count, 0};
     const std::size_t cap = shading::round_up_to_batch(count);
     std::vector<float> px(cap), py(cap), pz(cap), nx(cap), ny(cap), nz(cap);
-    interpolate_phong_run(run, px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data());
+    interpolate_phong_runs(&run, 1, positions.data(), normals.data(), px.data(), py.data(), pz.data(), nx.data(),
+                           ny.data(), nz.data());
     normalize_normals(nx.data(), ny.data(), nz.data(), count);
     for (int j = 0; j < count; ++j) {
       const glm::vec3 b = barycentrics(e, dx + j, dy);
@@ -65,6 +66,49 @@ TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
   EXPECT_GT(checked, 4000);
   EXPECT_GT(clipped, 50);
   EXPECT_GT(back, 50);
+}
+
+// Several runs in one call, packed one after another as the resolve packs
+// them (each run's vector tail written over by the next): every pixel is
+// what the run gives alone, so no run's tail clobbers an earlier run.
+TEST(PhongRun, RunsOfOneCallLandAtTheirOwnPlaces) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1, 1), positive(0.1f, 1);
+  std::vector<glm::vec3> positions, normals;
+  for (int i = 0; i < 12; ++i) {
+    positions.emplace_back(2 * u(rng), 2 * u(rng), 2 * u(rng));
+    normals.emplace_back(u(rng), u(rng), 1 + u(rng));
+  }
+  constexpr int kRuns = 40;
+  std::vector<TileEntry> entries(kRuns);
+  std::vector<PhongRun> runs;
+  int total = 0;
+  for (int r = 0; r < kRuns; ++r) {
+    TileEntry& e = entries[r];
+    e.back_face = r % 2 == 1;
+    for (std::uint32_t& v : e.vertex) v = rng() % positions.size();
+    for (int k = 0; k < 3; ++k) e.planes.c[k] = positive(rng), e.planes.gx[k] = 0.004f * u(rng), e.planes.gy[k] = 0.004f * u(rng);
+    const int count = 1 + r % 5, dx = int(rng() % (kTileSize - 8)), dy = int(rng() % kTileSize);
+    runs.push_back({&e.planes, nullptr, e.vertex, e.back_face, dx, dy, count, total});
+    total += count;
+  }
+  const std::size_t cap = shading::round_up_to_batch(total) + 16;
+  std::vector<float> all[6];
+  for (auto& a : all) a.assign(cap, 0.0f);
+  interpolate_phong_runs(runs.data(), runs.size(), positions.data(), normals.data(), all[0].data(), all[1].data(),
+                         all[2].data(), all[3].data(), all[4].data(), all[5].data());
+  for (const PhongRun& run : runs) {
+    std::vector<float> one[6];
+    for (auto& a : one) a.assign(shading::round_up_to_batch(run.count) + 16, 0.0f);
+    PhongRun alone = run;
+    alone.first = 0;
+    interpolate_phong_runs(&alone, 1, positions.data(), normals.data(), one[0].data(), one[1].data(), one[2].data(),
+                           one[3].data(), one[4].data(), one[5].data());
+    for (int j = 0; j < run.count; ++j)
+      for (int c = 0; c < 6; ++c)
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(all[c][run.first + j]), std::bit_cast<std::uint32_t>(one[c][j]))
+            << "run at " << run.first << " pixel " << j << " component " << c;
+  }
 }
 
 // Unit normals of vectors whose lengths are known: (3, 4, 0) k, (1, 2, 2) k
