@@ -15,12 +15,17 @@
 
 namespace valgus::raster {
 
-// Pixels lx .. lx + 15 of tile row ly (lx a multiple of 16), ids[0 .. 15]
-// their ids: writes their colours to rgb[0 .. 47] (R G B a pixel; an empty
-// pixel's three values are unspecified) and returns true, or returns false
-// as soon as an id names an entry of another kind (rgb then partly written).
-// all_plain: every entry is plain-colour, so the kinds need no check (the
-// first gather of the check waited for the entries more than any other).
-bool color_group(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb, bool all_plain);
+// The groups of sixteen pixels of tile row ly, ids[0 .. width) its ids:
+// group g (pixels 16 g .. 16 g + 15) is coloured when every id of it is
+// empty or names a plain-colour entry, its colours written to
+// rgb[48 g .. 48 g + 47] (R G B a pixel; an empty pixel's three values are
+// unspecified). Returns the coloured groups, bit g for group g; the other
+// groups' rgb may be partly written. ids is read up to the last group's
+// end. all_plain: every entry is plain-colour, so the kinds need no check
+// (the first gather of the check waited for the entries more than any
+// other). One call a row, not a group: the call through the
+// instruction-set dispatch was a sixth of a group's cost.
+std::uint32_t color_groups(const TileEntry* entries, const std::uint32_t* ids, int width, int ly, float* rgb,
+                           bool all_plain);
 
 }  // namespace valgus::raster

@@ -1,3 +1,3 @@
 // The colour group kernel for one instruction set; CMake gives this file its flags.
-#define VALGUS_COLOR_GROUP_ENTRY color_group_baseline
+#define VALGUS_COLOR_GROUP_ENTRY color_groups_baseline
 #include "raster/color_group_kernel.h"

@@ -17,7 +17,11 @@ constexpr int kGroup = 16;
 constexpr std::int32_t kEntryWords = sizeof(TileEntry) / 4;
 static_assert(sizeof(TileEntry) % 4 == 0 && offsetof(TileEntry, plain_color) % 4 == 1);
 
-bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb, bool all_plain) {
+// Pixels lx .. lx + 15 of the row (lx a multiple of 16), ids[0 .. 15] their
+// ids: their colours to rgb[0 .. 47], or false as soon as an id names an
+// entry of another kind.
+HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb,
+                           bool all_plain) {
   const hn::CappedTag<float, kGroup> d;
   const hn::RebindToSigned<decltype(d)> di;
   const hn::RebindToUnsigned<decltype(d)> du;
@@ -57,14 +61,22 @@ bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int 
   return true;
 }
 
+std::uint32_t ColorGroups(const TileEntry* entries, const std::uint32_t* ids, int width, int ly, float* rgb,
+                          bool all_plain) {
+  std::uint32_t coloured = 0;
+  for (int lx = 0; lx < width; lx += kGroup)
+    if (ColorGroup(entries, ids + lx, lx, ly, rgb + 3 * lx, all_plain)) coloured |= 1u << (lx / kGroup);
+  return coloured;
+}
+
 }  // namespace valgus::raster::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 namespace valgus::raster {
 
-bool VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb,
-                              bool all_plain) {
-  return HWY_NAMESPACE::ColorGroup(entries, ids, lx, ly, rgb, all_plain);
+std::uint32_t VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int width, int ly, float* rgb,
+                                       bool all_plain) {
+  return HWY_NAMESPACE::ColorGroups(entries, ids, width, ly, rgb, all_plain);
 }
 
 }  // namespace valgus::raster

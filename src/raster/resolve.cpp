@@ -341,13 +341,18 @@ void resolve(const Frame& frame, TileBuffers& buf, const TileRect& rect, Pixels&
     out.start_row(y);
     const std::uint32_t* ids = buf.id + (y - rect.y0) * kTileSize - rect.x0;
     float* scratch = out.scratch_row(y);
+    // The row's groups of sixteen pixels that are all background or plain
+    // Gouraud or flat (color_group.h), coloured: the same colours as one at
+    // a time below.
+    const std::uint32_t grouped = scratch && !buf.entries.empty()
+                                      ? color_groups(buf.entries.data(), ids + rect.x0, rect.width(), y - rect.y0,
+                                                     scratch, all_plain)
+                                      : 0;
     for (int x = rect.x0; x < rect.x1; ++x) {
-      // Sixteen pixels at a time where they are all background or plain
-      // Gouraud or flat (color_group.h): the same colours as one at a time
-      // below.
-      if (const int lx = x - rect.x0; scratch && lx % 16 == 0 && !buf.entries.empty() &&
-                                      color_group(buf.entries.data(), ids + x, lx, y - rect.y0, scratch + 3 * lx, all_plain)) {
-        x += 15;
+      // A coloured group's pixels from x on (a run of background may have
+      // ended inside it).
+      if (const int lx = x - rect.x0; grouped >> (lx / 16) & 1) {
+        x = rect.x0 + (lx | 15);
         continue;
       }
       if (ids[x] == TileBuffers::kEmpty) {
