@@ -68,6 +68,7 @@ struct Frame {
   std::vector<ObjectFrame> objects;
   std::uint64_t triangle_count = 0;
   bool stylised = false;  // some material has art or contours: stylise_tile runs
+  bool any_flat = false;  // some object is shaded flat: light_flat_entries has entries to light
   ContourLabels* contour_labels = nullptr;  // set when some map labels its index contours
   int samples = 1;        // multisampling (raster/sample_pattern.h); 1: one sample at the pixel centre
   bool centroid = false;  // multisampling: a partly covered pixel is shaded at its covered samples' mean

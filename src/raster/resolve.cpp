@@ -204,6 +204,7 @@ class SrgbPixels {
 // triangle, lit at its centroid (a back face, double-sided, with -n); lit
 // here for the triangles that won pixels, in SIMD batches like Phong pixels.
 void light_flat_entries(const Frame& frame, TileBuffers& buf) {
+  if (!frame.any_flat) return;  // a scan of every entry for none (2 % of a dense Gouraud frame)
   PhongPoints& points = buf.phong;
   points.count = 0;
   const auto flush_flat = [&] {

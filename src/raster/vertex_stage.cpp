@@ -66,6 +66,7 @@ void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
   const std::uint32_t phong_end = place(ShadingMode::phong);
   const std::uint32_t flat_end = place(ShadingMode::flat);
   place(ShadingMode::gouraud);
+  frame.any_flat = flat_end > phong_end;
   bool double_sided = false;
   for (const MaterialFrame& m : frame.materials) double_sided |= m.double_sided;
   memory::resize_on_huge_pages(frame.screen, vertices);
