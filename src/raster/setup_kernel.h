@@ -83,17 +83,24 @@ void Setup(SetupBlock& b) {
       keep = hn::AndNot(hn::And(small, none), keep);
     }
     // The boxes are stored for every lane, the offsets of the kept ones
-    // listed from the mask's bits (Highway's AVX2 CompressStore would
-    // rebuild a 1 KB table on each call).
+    // listed: AVX-512 compresses them in a register (one full store at
+    // b.offset + kept, within the block since kept <= i); elsewhere from
+    // the mask's bits (Highway's AVX2 CompressStore would rebuild a 1 KB
+    // table on each call).
     hn::StoreU(hn::IfThenElse(scalar, hn::Set(di, kScalarPath), bx0), di, b.min_x + i);
     hn::StoreU(by0, di, b.min_y + i);
     hn::StoreU(bx1, di, b.max_x + i);
     hn::StoreU(by1, di, b.max_y + i);
+#if HWY_TARGET <= HWY_AVX3
+    kept += static_cast<int>(hn::CompressStore(hn::Iota(du, static_cast<std::uint32_t>(i)),
+                                               hn::RebindMask(du, hn::Or(keep, scalar)), du, b.offset + kept));
+#else
     std::uint8_t bytes[8] = {};
     hn::StoreMaskBits(di, hn::Or(keep, scalar), bytes);
     std::uint64_t bits;
     std::memcpy(&bits, bytes, sizeof bits);
     for (; bits; bits &= bits - 1) b.offset[kept++] = static_cast<std::uint32_t>(i + std::countr_zero(bits));
+#endif
   }
   b.kept = kept;
   b.processed = i;
