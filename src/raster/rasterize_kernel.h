@@ -392,6 +392,7 @@ struct ObjectCursor {
   const glm::uvec3* triangles = nullptr;
   const std::uint32_t* triangle_material = nullptr;  // nullptr: o->material for every triangle
   bool opaque = true;                                // o->material's, without per-triangle materials
+  bool textured = false;                             // the same
 
   void at(const Frame& f, std::uint32_t object) {
     if (object == index) return;
@@ -400,12 +401,16 @@ struct ObjectCursor {
     triangles = o->mesh->triangles.data();
     triangle_material = o->mesh->triangle_material.empty() ? nullptr : o->mesh->triangle_material.data();
     opaque = f.materials[o->material].alpha == AlphaMode::opaque;
+    textured = f.materials[o->material].textured;
   }
   std::uint32_t material(std::uint32_t triangle) const {
     return triangle_material ? triangle_material[triangle] : o->material;
   }
   bool opaque_material(const Frame& f, std::uint32_t material) const {
     return triangle_material ? f.materials[material].alpha == AlphaMode::opaque : opaque;
+  }
+  bool textured_material(const Frame& f, std::uint32_t material) const {
+    return triangle_material ? f.materials[material].textured : textured;
   }
 };
 
@@ -859,6 +864,12 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
       const int lanes = static_cast<int>(hn::Lanes(DI()));
       SmallBatch b;
       ObjectCursor object;
+      // Each sample's depth and id planes, looked up once per bin.
+      const int samples = pattern ? pattern->count : 1;
+      float* depth_planes[kBatchSamples] = {buf.depth};
+      std::uint32_t* id_planes[kBatchSamples] = {buf.id};
+      for (int s = 0; pattern && s < samples; ++s)
+        depth_planes[s] = buf.samples.depth_plane(s), id_planes[s] = buf.samples.id_plane(s);
       Lookahead ahead(frame, chunk);
       ahead.indices(bin, 0, 2 * lanes);
       ahead.vertices(bin, 0, lanes);
@@ -907,25 +918,26 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           const ObjectFrame& o = *object.o;
           const auto id = static_cast<std::uint32_t>(buf.entries.size());
           bool won = false;
-          for (int s = 0; s < (pattern ? pattern->count : 1); ++s) {
-            float* depth = pattern ? buf.samples.depth_plane(s) : buf.depth;
-            std::uint32_t* ids = pattern ? buf.samples.id_plane(s) : buf.id;
-            won |= b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, depth, ids, id) : DepthTest<8>(b, s, l, depth, ids, id);
-          }
+          for (int s = 0; s < samples; ++s)
+            won |= b.box > 8 ? DepthTest<BatchBox(1)>(b, s, l, depth_planes[s], id_planes[s], id)
+                             : DepthTest<8>(b, s, l, depth_planes[s], id_planes[s], id);
           if (!won) continue;
           const bool back = b.back & bit;
           TileEntry& e = buf.entries.emplace_back();
           e.shading = o.shading;
           e.back_face = back;
-          e.plain_color = (b.gouraud & bit) && !frame.materials[material].textured;
+          e.plain_color = (b.gouraud & bit) && !object.textured_material(frame, material);
           e.material = material;
-          for (int k = 0; k < 3; ++k) {
-            e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);
-            const int j = back && k ? 3 - k : k;  // RasterCorners::source_vertex
-            e.planes.c[j] = b.c[k][l];
-            e.planes.gx[j] = b.gx[k][l];
-            e.planes.gy[j] = b.gy[k][l];
-          }
+          for (int k = 0; k < 3; ++k) e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);
+          // A plain-colour entry's pixels read only its colour planes, unless
+          // the frame is stylised (TileEntry::planes).
+          if (!e.plain_color || frame.stylised)
+            for (int k = 0; k < 3; ++k) {
+              const int j = back && k ? 3 - k : k;  // RasterCorners::source_vertex
+              e.planes.c[j] = b.c[k][l];
+              e.planes.gx[j] = b.gx[k][l];
+              e.planes.gy[j] = b.gy[k][l];
+            }
           e.bary = nullptr;
           if (b.gouraud & bit)
             for (int k = 0; k < 4; ++k) {
