@@ -926,12 +926,13 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           TileEntry& e = buf.entries.emplace_back();
           e.shading = o.shading;
           e.back_face = back;
-          e.plain_color = (b.gouraud & bit) && !object.textured_material(frame, material);
+          const bool textured = object.textured_material(frame, material);
+          e.plain_color = (b.gouraud & bit) && !textured;
           e.material = material;
           for (int k = 0; k < 3; ++k) e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);
-          // A plain-colour entry's pixels read only its colour planes, unless
-          // the frame is stylised (TileEntry::planes).
-          if (!e.plain_color || frame.stylised)
+          // The pixels of an untextured Gouraud or flat entry read only its
+          // colour planes, unless the frame is stylised (TileEntry::planes).
+          if (textured || o.shading == ShadingMode::phong || frame.stylised)
             for (int k = 0; k < 3; ++k) {
               const int j = back && k ? 3 - k : k;  // RasterCorners::source_vertex
               e.planes.c[j] = b.c[k][l];

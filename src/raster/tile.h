@@ -47,10 +47,10 @@ struct TileEntry {
   std::uint32_t material;
   std::uint32_t vertex[3];  // frame vertex indices of the original triangle
   const ClipBary* bary;     // nullptr if not clipped
-  // Left zero by the small-triangle batch for a plain-colour entry of a
-  // frame that is not stylised: nothing reads them there (its pixels take
-  // the colour planes; only Phong, textured, alpha and stylised pixels
-  // interpolate barycentrics).
+  // Left zero by the small-triangle batch for an untextured Gouraud or flat
+  // entry of a frame that is not stylised: nothing reads them there (its
+  // pixels take the colour planes, a flat one lit from its vertices; only
+  // Phong, textured, alpha and stylised pixels interpolate barycentrics).
   BaryPlanes planes;
   // Gouraud shading; flat shading once lit by resolve_tile: constant planes
   // of the triangle's one colour (flat_color()).
