@@ -378,8 +378,10 @@ struct SmallBatch {
   alignas(64) std::int32_t e1_x[kBatch], e1_y[kBatch], e2_x[kBatch], e2_y[kBatch];
   alignas(64) float z0[kBatch], dz1[kBatch], dz2[kBatch];
   alignas(64) float c[3][kBatch], gx[3][kBatch], gy[3][kBatch];  // planes, raster order
-  // Gouraud lanes: their entries' colour planes (TileEntry::color, r g b Q).
-  alignas(64) float color_c[4][kBatch], color_gx[4][kBatch], color_gy[4][kBatch];
+  // Gouraud lanes: their entries' colour planes (TileEntry::color, r g b Q),
+  // lane by lane (stored interleaved: an entry copies three runs of four
+  // floats instead of twelve floats from twelve rows).
+  alignas(64) float color_c[kBatch][4], color_gx[kBatch][4], color_gy[kBatch][4];
   int box = 8;  // the side of the boxes: 8, or BatchBox(1) where that costs less (one sample only)
   std::uint64_t candidate = 0, fast = 0, back = 0, gouraud = 0;
 };
@@ -614,14 +616,10 @@ HWY_INLINE void GouraudPlanes(const Frame& f, DI di, MI back, const V (&c)[3], c
   const auto mix = [&](const V (&q)[3], int i) {
     return hn::Add(hn::Add(hn::Mul(q[0], color[0][i]), hn::Mul(q[1], color[1][i])), hn::Mul(q[2], color[2][i]));
   };
-  for (int i = 0; i < 3; ++i) {
-    hn::Store(mix(qc, i), df, b.color_c[i]);
-    hn::Store(mix(qx, i), df, b.color_gx[i]);
-    hn::Store(mix(qy, i), df, b.color_gy[i]);
-  }
-  hn::Store(hn::Add(hn::Add(qc[0], qc[1]), qc[2]), df, b.color_c[3]);
-  hn::Store(hn::Add(hn::Add(qx[0], qx[1]), qx[2]), df, b.color_gx[3]);
-  hn::Store(hn::Add(hn::Add(qy[0], qy[1]), qy[2]), df, b.color_gy[3]);
+  const auto sum = [](const V (&q)[3]) { return hn::Add(hn::Add(q[0], q[1]), q[2]); };
+  hn::StoreInterleaved4(mix(qc, 0), mix(qc, 1), mix(qc, 2), sum(qc), df, &b.color_c[0][0]);
+  hn::StoreInterleaved4(mix(qx, 0), mix(qx, 1), mix(qx, 2), sum(qx), df, &b.color_gx[0][0]);
+  hn::StoreInterleaved4(mix(qy, 0), mix(qy, 1), mix(qy, 2), sum(qy), df, &b.color_gy[0][0]);
 }
 
 // Lanes [0, b.count) with their vertex indices set and b.candidate marking
@@ -940,12 +938,11 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
               e.planes.gy[j] = b.gy[k][l];
             }
           e.bary = nullptr;
-          if (b.gouraud & bit)
-            for (int k = 0; k < 4; ++k) {
-              e.color.c[k] = b.color_c[k][l];
-              e.color.gx[k] = b.color_gx[k][l];
-              e.color.gy[k] = b.color_gy[k][l];
-            }
+          if (b.gouraud & bit) {
+            std::memcpy(e.color.c, b.color_c[l], sizeof e.color.c);
+            std::memcpy(e.color.gx, b.color_gx[l], sizeof e.color.gx);
+            std::memcpy(e.color.gy, b.color_gy[l], sizeof e.color.gy);
+          }
         }
         next += static_cast<std::size_t>(b.count);
       }
