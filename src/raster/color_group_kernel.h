@@ -74,8 +74,8 @@ HWY_AFTER_NAMESPACE();
 
 namespace valgus::raster {
 
-std::uint32_t VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int width, int ly, float* rgb,
-                                       bool all_plain) {
+std::uint32_t VALGUS_COLOR_GROUP_ENTRY(const TileEntry* entries, const std::uint32_t* ids, int width, int ly,
+                                       float* rgb, bool all_plain) {
   return HWY_NAMESPACE::ColorGroups(entries, ids, width, ly, rgb, all_plain);
 }
 

@@ -5,20 +5,17 @@
 
 namespace valgus::raster {
 
-void interpolate_phong_runs_avx512(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*,
-                                    float*, float*, float*, float*);
-void interpolate_phong_runs_avx2(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*,
-                                    float*, float*, float*, float*);
-void interpolate_phong_runs_baseline(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*,
-                                    float*, float*, float*, float*);
+// The copies of interpolate_phong_runs (phong_run_*.cpp), declared by their type.
+using Runs = void(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*, float*, float*,
+                  float*, float*);
+Runs interpolate_phong_runs_avx512, interpolate_phong_runs_avx2, interpolate_phong_runs_baseline;
 void normalize_normals_avx512(float*, float*, float*, std::size_t);
 void normalize_normals_avx2(float*, float*, float*, std::size_t);
 void normalize_normals_baseline(float*, float*, float*, std::size_t);
 
 namespace {
 
-using Copy = void (*)(const PhongRun*, std::size_t, const glm::vec3*, const glm::vec3*, float*, float*, float*, float*, float*,
-                      float*);
+using Copy = Runs*;
 using NormalizeCopy = void (*)(float*, float*, float*, std::size_t);
 
 template <typename F>

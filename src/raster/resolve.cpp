@@ -308,7 +308,8 @@ void add_phong_run(const Frame& frame, const TileEntry& e, const TileRect& rect,
   // they need its geometric normal, on the visible side.
   if (frame.shadows) {
     const glm::vec3 g = geometric_normal(frame, e);
-    for (int j = 0; j < count; ++j) points.set_shadow(first + j, g, static_cast<std::uint32_t>(y * frame.width + x0 + j));
+    for (int j = 0; j < count; ++j)
+      points.set_shadow(first + j, g, static_cast<std::uint32_t>(y * frame.width + x0 + j));
   }
   points.count += count;
 }

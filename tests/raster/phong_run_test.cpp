@@ -87,7 +87,8 @@ TEST(PhongRun, RunsOfOneCallLandAtTheirOwnPlaces) {
     TileEntry& e = entries[r];
     e.back_face = r % 2 == 1;
     for (std::uint32_t& v : e.vertex) v = rng() % positions.size();
-    for (int k = 0; k < 3; ++k) e.planes.c[k] = positive(rng), e.planes.gx[k] = 0.004f * u(rng), e.planes.gy[k] = 0.004f * u(rng);
+    for (int k = 0; k < 3; ++k)
+      e.planes.c[k] = positive(rng), e.planes.gx[k] = 0.004f * u(rng), e.planes.gy[k] = 0.004f * u(rng);
     const int count = 1 + r % 5, dx = int(rng() % (kTileSize - 8)), dy = int(rng() % kTileSize);
     runs.push_back({&e.planes, nullptr, e.vertex, e.back_face, dx, dy, count, total});
     total += count;
