@@ -16,14 +16,22 @@
 namespace valgus::raster {
 namespace {
 
+// count random vertex positions within +-spread and normals, not of unit
+// length (the kernel normalises).
+void random_vertices(std::mt19937& rng, int count, float spread, std::vector<glm::vec3>& positions,
+                     std::vector<glm::vec3>& normals) {
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int i = 0; i < count; ++i) {
+    positions.emplace_back(spread * u(rng), spread * u(rng), spread * u(rng));
+    normals.emplace_back(u(rng), u(rng), 1 + u(rng));
+  }
+}
+
 TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> u(-1, 1), positive(0.1f, 1);
   std::vector<glm::vec3> positions, normals;
-  for (int i = 0; i < 30; ++i) {
-    positions.emplace_back(3 * u(rng), 3 * u(rng), 3 * u(rng));
-    normals.emplace_back(u(rng), u(rng), 1 + u(rng));  // not unit: the kernel normalises
-  }
+  random_vertices(rng, 30, 3, positions, normals);
   int checked = 0, clipped = 0, back = 0;
   for (int trial = 0; trial < 400; ++trial) {
     TileEntry e{};
@@ -75,10 +83,7 @@ TEST(PhongRun, RunsOfOneCallLandAtTheirOwnPlaces) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1, 1), positive(0.1f, 1);
   std::vector<glm::vec3> positions, normals;
-  for (int i = 0; i < 12; ++i) {
-    positions.emplace_back(2 * u(rng), 2 * u(rng), 2 * u(rng));
-    normals.emplace_back(u(rng), u(rng), 1 + u(rng));
-  }
+  random_vertices(rng, 12, 2, positions, normals);
   constexpr int kRuns = 40;
   std::vector<TileEntry> entries(kRuns);
   std::vector<PhongRun> runs;
