@@ -449,28 +449,42 @@ class Lookahead {
     for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
       if (bin[i] & kClippedBit) continue;
       const BinReader::Located at = vertices_.locate(bin[i]);
-      vertex_object_.at(f_, at.object);
-      const ObjectFrame& o = *vertex_object_.o;
-      const glm::uvec3 tri = o.vertex_base + vertex_object_.triangles[at.triangle];
+      if (at.object != vertex_object_.index) {
+        vertex_object_.at(f_, at.object);
+        aim(*vertex_object_.o);
+      }
+      const glm::uvec3 v = vertex_object_.triangles[at.triangle];  // the mesh's indices
+      for (int k = 0; k < 3; ++k) __builtin_prefetch(screen_at_ + v[k]);
       // What only the resolve reads, after the whole tile is rasterized,
-      // into L2 (the third argument). The vertex stage sizes each array for
-      // the shading modes that read it (Frame), so a vertex of a mode is
-      // always inside its arrays, except for positions in a depth-only
-      // frame, which has none.
-      for (int k = 0; k < 3; ++k) {
-        __builtin_prefetch(screen_ + tri[k]);
-        switch (o.shading) {
-          case ShadingMode::gouraud: __builtin_prefetch(colour_ + (tri[k] - colour_first_)); break;
-          case ShadingMode::phong: __builtin_prefetch(normal_ + tri[k], 0, 2); [[fallthrough]];
-          case ShadingMode::flat:
-            if (position_) __builtin_prefetch(position_ + tri[k], 0, 2);
-            break;
-        }
+      // into L2 (the third argument).
+      switch (shading_) {
+        case ShadingMode::gouraud:
+          for (int k = 0; k < 3; ++k) __builtin_prefetch(colour_at_ + v[k]);
+          break;
+        case ShadingMode::phong:
+          for (int k = 0; k < 3; ++k) __builtin_prefetch(normal_at_ + v[k], 0, 2);
+          [[fallthrough]];
+        case ShadingMode::flat:
+          if (position_at_)
+            for (int k = 0; k < 3; ++k) __builtin_prefetch(position_at_ + v[k], 0, 2);
+          break;
       }
     }
   }
 
  private:
+  // The arrays' elements of the object's first vertex. The vertex stage
+  // sizes each array for the shading modes that read it (Frame), so an
+  // object of a mode is always inside its arrays, except for positions in
+  // a depth-only frame, which has none.
+  void aim(const ObjectFrame& o) {
+    shading_ = o.shading;
+    screen_at_ = screen_ + o.vertex_base;
+    colour_at_ = shading_ == ShadingMode::gouraud ? colour_ + (o.vertex_base - colour_first_) : nullptr;
+    normal_at_ = shading_ == ShadingMode::phong ? normal_ + o.vertex_base : nullptr;
+    position_at_ = position_ && shading_ != ShadingMode::gouraud ? position_ + o.vertex_base : nullptr;
+  }
+
   const Frame& f_;
   BinReader indices_, vertices_;
   ObjectCursor index_object_, vertex_object_;
@@ -478,6 +492,10 @@ class Lookahead {
   const glm::vec3* colour_;  // Gouraud vertex v's colour at v - colour_first_
   std::uint32_t colour_first_;
   const glm::vec3 *normal_, *position_;
+  // Of vertex_object_ (aim).
+  ShadingMode shading_ = ShadingMode::flat;
+  const ScreenVertex* screen_at_ = nullptr;
+  const glm::vec3 *colour_at_ = nullptr, *normal_at_ = nullptr, *position_at_ = nullptr;
 };
 
 HWY_INLINE std::uint64_t Bits(DI di, MI m) {
