@@ -396,14 +396,16 @@ struct ObjectCursor {
   bool opaque = true;                                // o->material's, without per-triangle materials
   bool textured = false;                             // the same
 
-  void at(const Frame& f, std::uint32_t object) {
-    if (object == index) return;
+  // Moves to `object`; whether it moved.
+  bool at(const Frame& f, std::uint32_t object) {
+    if (object == index) return false;
     index = object;
     o = &f.objects[object];
     triangles = o->mesh->triangles.data();
     triangle_material = o->mesh->triangle_material.empty() ? nullptr : o->mesh->triangle_material.data();
     opaque = f.materials[o->material].alpha == AlphaMode::opaque;
     textured = f.materials[o->material].textured;
+    return true;
   }
   std::uint32_t material(std::uint32_t triangle) const {
     return triangle_material ? triangle_material[triangle] : o->material;
@@ -449,10 +451,7 @@ class Lookahead {
     for (std::size_t i = from; i < std::min(to, bin.size()); ++i) {
       if (bin[i] & kClippedBit) continue;
       const BinReader::Located at = vertices_.locate(bin[i]);
-      if (at.object != vertex_object_.index) {
-        vertex_object_.at(f_, at.object);
-        aim(*vertex_object_.o);
-      }
+      if (vertex_object_.at(f_, at.object)) aim(*vertex_object_.o);
       const glm::uvec3 v = vertex_object_.triangles[at.triangle];  // the mesh's indices
       for (int k = 0; k < 3; ++k) __builtin_prefetch(screen_at_ + v[k]);
       // What only the resolve reads, after the whole tile is rasterized,

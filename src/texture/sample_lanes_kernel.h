@@ -172,7 +172,9 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
     return blocked ? hn::Or(hn::ShiftLeftSame(hn::ShiftRight<2>(y), shift + 2), hn::ShiftLeft<2>(hn::And(y, three)))
                    : hn::ShiftLeftSame(y, shift);
   };
-  const auto column = [&](VI x) { return blocked ? hn::Or(hn::ShiftLeft<4>(hn::ShiftRight<2>(x)), hn::And(x, three)) : x; };
+  const auto column = [&](VI x) {
+    return blocked ? hn::Or(hn::ShiftLeft<4>(hn::ShiftRight<2>(x)), hn::And(x, three)) : x;
+  };
   const VI row0 = row(j0), row1 = row(j1), column0 = column(i0), column1 = column(i1);
   const VI k00 = hn::Add(row0, column0), k10 = hn::Add(row0, column1), k01 = hn::Add(row1, column0),
            k11 = hn::Add(row1, column1);
