@@ -7,57 +7,80 @@
 
 #include "raster/color_group.h"
 
-#include <cstddef>
-
 HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 constexpr int kGroup = 16;
-constexpr std::int32_t kEntryWords = sizeof(TileEntry) / 4;
-static_assert(sizeof(TileEntry) % 4 == 0 && offsetof(TileEntry, plain_color) % 4 == 1);
+
+// One pixel's planes' values (Q r, Q g, Q b, Q) at (fx, fy): (c + gx fx) +
+// gy fy, gouraud_color()'s order.
+HWY_INLINE float PlaneAt(const ColorPlanes& p, int k, float fx, float fy) { return p.c[k] + p.gx[k] * fx + p.gy[k] * fy; }
 
 // Pixels lx .. lx + 15 of the row (lx a multiple of 16), ids[0 .. 15] their
 // ids: their colours to rgb[0 .. 47], or false as soon as an id names an
-// entry of another kind.
+// entry of another kind. An empty pixel reads entry 0 (there is one: the
+// caller has entries), its colour unspecified.
+//
+// Each pixel's planes are loaded as three 4-float vectors (r g b Q), two
+// pixels to a 256-bit vector (pixels i and i + 4 of the eight, one per
+// 128-bit block), evaluated, then transposed within the blocks into R, G,
+// B and Q of eight pixels, which take one division. Gathering each plane
+// lane by lane instead, twelve gathers of eight, cost three times its
+// instruction share on AMD's Zen 2, where a gather is a dozen cycles.
 HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb,
                            bool all_plain) {
-  const hn::CappedTag<float, kGroup> d;
-  const hn::RebindToSigned<decltype(d)> di;
-  const hn::RebindToUnsigned<decltype(d)> du;
-  const int N = static_cast<int>(hn::Lanes(d));
-  const auto* words = reinterpret_cast<const std::int32_t*>(entries);
-  const auto* floats = reinterpret_cast<const float*>(entries);
-  // The word holding plain_color (its second byte; the others are
-  // back_face and padding).
-  const std::int32_t* kind_word = words + offsetof(TileEntry, plain_color) / 4;
-  const float* plane = floats + offsetof(TileEntry, color) / 4;
-  constexpr int kC = offsetof(ColorPlanes, c) / 4, kGx = offsetof(ColorPlanes, gx) / 4, kGy = offsetof(ColorPlanes, gy) / 4;
-  const auto empty_id = hn::Set(du, TileBuffers::kEmpty);
-  const auto plain = hn::Set(di, 0x100), plain_mask = hn::Set(di, 0xFF00);
-  const auto fy = hn::Set(d, float(ly)), one = hn::Set(d, 1.0f);
-  for (int j = 0; j < kGroup; j += N) {
-    const auto id = hn::LoadU(du, ids + j);
-    const auto empty = hn::Eq(id, empty_id);
-    if (hn::AllTrue(du, empty)) continue;
-    const auto covered = hn::RebindMask(di, hn::Not(empty));
-    // Empty lanes read entry 0 (there is one: some lane is covered).
-    const auto base = hn::Mul(hn::IfThenElseZero(covered, hn::BitCast(di, id)), hn::Set(di, kEntryWords));
-    if (!all_plain) {
-      const auto kind = hn::And(hn::GatherIndex(di, kind_word, base), plain_mask);
-      if (!hn::AllTrue(di, hn::Or(hn::RebindMask(di, empty), hn::Eq(kind, plain)))) return false;
-    }
-    const auto fx = hn::Iota(d, float(lx + j));  // exact: small integers
-    // (c + gx fx) + gy fy, gouraud_color()'s order.
-    const auto at = [&](int k) {
-      const auto c = hn::GatherIndex(d, plane + kC + k, base);
-      const auto gx = hn::GatherIndex(d, plane + kGx + k, base);
-      const auto gy = hn::GatherIndex(d, plane + kGy + k, base);
-      return hn::Add(hn::Add(c, hn::Mul(gx, fx)), hn::Mul(gy, fy));
-    };
-    const auto inv_q = hn::Div(one, at(3));
-    hn::StoreInterleaved3(hn::Mul(at(0), inv_q), hn::Mul(at(1), inv_q), hn::Mul(at(2), inv_q), d, rgb + 3 * j);
+  const auto entry = [&](int i) -> const TileEntry& {
+    return entries[ids[i] == TileBuffers::kEmpty ? 0 : ids[i]];
+  };
+  if (!all_plain)
+    for (int i = 0; i < kGroup; ++i)
+      if (ids[i] != TileBuffers::kEmpty && !entries[ids[i]].plain_color) return false;
+  const float fy = float(ly);
+#if HWY_TARGET == HWY_SCALAR
+  for (int i = 0; i < kGroup; ++i) {
+    const ColorPlanes& p = entry(i).color;
+    const float fx = float(lx + i), inv_q = 1.0f / PlaneAt(p, 3, fx, fy);
+    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = PlaneAt(p, k, fx, fy) * inv_q;
   }
+#else
+  const hn::CappedTag<float, 8> d;
+  const hn::Repartition<double, decltype(d)> dd;
+  const hn::RebindToUnsigned<decltype(d)> du;
+  constexpr int N = static_cast<int>(hn::MaxLanes(d));
+  static_assert(N == 4 || N == 8, "one or two 128-bit blocks");
+  const hn::FixedTag<float, 4> d4;
+  const auto empty_id = hn::Set(du, TileBuffers::kEmpty);
+  const auto vfy = hn::Set(d, fy), one = hn::Set(d, 1.0f);
+  for (int j = 0; j < kGroup; j += N) {
+    if (hn::AllTrue(du, hn::Eq(hn::LoadU(du, ids + j), empty_id))) continue;
+    // Row r: pixel j + r's (Q r, Q g, Q b, Q), and pixel j + r + 4's in the
+    // upper block.
+    hn::Vec<decltype(d)> row[4];
+    for (int r = 0; r < 4; ++r) {
+      const ColorPlanes& lo = entry(j + r).color;
+      const float fx = float(lx + j + r);
+      if constexpr (N == 8) {
+        const ColorPlanes& hi = entry(j + r + 4).color;
+        const auto two = [&](const float* a, const float* b) { return hn::Combine(d, hn::LoadU(d4, b), hn::LoadU(d4, a)); };
+        const auto vfx = hn::Combine(d, hn::Set(d4, fx + 4.0f), hn::Set(d4, fx));
+        row[r] = hn::Add(hn::Add(two(lo.c, hi.c), hn::Mul(two(lo.gx, hi.gx), vfx)), hn::Mul(two(lo.gy, hi.gy), vfy));
+      } else {
+        const auto vfx = hn::Set(d, fx);
+        row[r] = hn::Add(hn::Add(hn::LoadU(d, lo.c), hn::Mul(hn::LoadU(d, lo.gx), vfx)), hn::Mul(hn::LoadU(d, lo.gy), vfy));
+      }
+    }
+    // The 4 x 4 transposition within each block.
+    const auto t0 = hn::BitCast(dd, hn::InterleaveLower(d, row[0], row[1]));  // r0 r1 g0 g1
+    const auto t1 = hn::BitCast(dd, hn::InterleaveLower(d, row[2], row[3]));  // r2 r3 g2 g3
+    const auto t2 = hn::BitCast(dd, hn::InterleaveUpper(d, row[0], row[1]));  // b0 b1 Q0 Q1
+    const auto t3 = hn::BitCast(dd, hn::InterleaveUpper(d, row[2], row[3]));  // b2 b3 Q2 Q3
+    const auto inv_q = hn::Div(one, hn::BitCast(d, hn::InterleaveUpper(dd, t2, t3)));
+    hn::StoreInterleaved3(hn::Mul(hn::BitCast(d, hn::InterleaveLower(dd, t0, t1)), inv_q),
+                          hn::Mul(hn::BitCast(d, hn::InterleaveUpper(dd, t0, t1)), inv_q),
+                          hn::Mul(hn::BitCast(d, hn::InterleaveLower(dd, t2, t3)), inv_q), d, rgb + 3 * j);
+  }
+#endif
   return true;
 }
 

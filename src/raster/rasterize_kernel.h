@@ -136,6 +136,32 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return q;
 }
 
+// The depth test of one row of covered centres: where z is nearer than
+// the row's depths, the depth and id are replaced. Returns whether any
+// were. AVX2's masked stores (vmaskmovps) are microcoded on AMD's Zen 1-3,
+// a dozen cycles each; there the row's old values are blended in and the
+// whole vector stored, which rewrites the uncovered lanes with what they
+// held. That is safe because the planes are this thread's tile's own,
+// padded past their end (TileBuffers, SampleBuffers). Other targets keep
+// the masked stores: AVX-512's are single instructions.
+template <class D, class M, class V>
+HWY_INLINE bool DepthTestRow(D d, M covered, V z, float* depth, std::uint32_t* ids, std::uint32_t id) {
+  const hn::RebindToUnsigned<D> du;
+#if HWY_TARGET == HWY_AVX2
+  const V old = hn::LoadU(d, depth);
+  const M nearer = hn::And(covered, hn::Lt(z, old));
+  if (hn::AllFalse(d, nearer)) return false;
+  hn::StoreU(hn::IfThenElse(nearer, z, old), d, depth);
+  hn::StoreU(hn::IfThenElse(hn::RebindMask(du, nearer), hn::Set(du, id), hn::LoadU(du, ids)), du, ids);
+#else
+  const M nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, depth)));
+  if (hn::AllFalse(d, nearer)) return false;
+  hn::BlendedStore(z, nearer, d, depth);
+  hn::BlendedStore(hn::Set(du, id), hn::RebindMask(du, nearer), du, ids);
+#endif
+  return true;
+}
+
 // Boxes up to 8 pixels wide with more pixels than the scalar loop tests
 // faster (2 x 2): a block of 2^kLog2 x N / 2^kLog2 pixel centres per vector,
 // the same edge values and depths as the scalar loop (int32 lanes, checked
@@ -186,10 +212,9 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
 #if HWY_TARGET <= HWY_AVX2
       // A row of the block at a time, as DepthTest does: the covered
       // centres of one row are distinct pixels, so testing them together
-      // is testing them one by one (masked loads and stores touch no pixel
-      // outside the box).
+      // is testing them one by one (DepthTestRow changes no pixel outside
+      // the box).
       const hn::CappedTag<float, kWide> dr;
-      const hn::RebindToUnsigned<decltype(dr)> dru;
       for (int r = 0; r < rows; ++r) {
         const auto in = static_cast<std::uint8_t>((bits >> (r * kWide)) & ((1u << kWide) - 1));
         const auto in_hi = static_cast<std::uint8_t>(kWide > 8 ? (bits >> (r * kWide + 8)) & 0xFFu : 0);
@@ -197,12 +222,7 @@ HWY_INLINE bool NarrowBlocks(const Corners& t, const Edge (&e)[3], const std::in
         const std::uint8_t row_bits[2] = {in, in_hi};
         const auto row_covered = hn::LoadMaskBits(dr, row_bits);
         const int index = (y + r - rect.y0) * kTileSize + (x0 - rect.x0);
-        const auto zr = hn::LoadU(dr, zs + r * kWide);
-        const auto nearer = hn::And(row_covered, hn::Lt(zr, hn::MaskedLoad(row_covered, dr, depth + index)));
-        if (hn::AllFalse(dr, nearer)) continue;
-        hn::BlendedStore(zr, nearer, dr, depth + index);
-        hn::BlendedStore(hn::Set(dru, id), hn::RebindMask(dru, nearer), dru, ids + index);
-        won = true;
+        won |= DepthTestRow(dr, row_covered, hn::LoadU(dr, zs + r * kWide), depth + index, ids + index, id);
       }
 #else
       for (; bits; bits &= bits - 1) {
@@ -569,7 +589,6 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
   const auto lane_e2 = hn::Mul(lane, hn::Set(du, std::uint32_t(b.e2_x[l])));
   const auto vz0 = hn::Set(d, b.z0[l]), vdz1 = hn::Set(d, b.dz1[l]), vdz2 = hn::Set(d, b.dz2[l]);
   const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
-  const auto vid = hn::Set(du, id);
   for (int w = 0; w < kWords / 2; ++w) {
     const std::uint64_t bits = pairs[w];
     for (int r = 0; r < kRowsPerPair && bits >> (kBox * r); ++r) {
@@ -588,11 +607,7 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
           const auto at2 = hn::BitCast(di, hn::Add(hn::Set(du, static_cast<std::uint32_t>(e2)), lane_e2));
           return hn::Add(hn::Add(vz0, hn::Mul(hn::ConvertTo(d, at1), vdz1)), hn::Mul(hn::ConvertTo(d, at2), vdz2));
         }();
-        const auto nearer = hn::And(covered, hn::Lt(z, hn::MaskedLoad(covered, d, z_plane)));
-        if (hn::AllFalse(d, nearer)) continue;
-        hn::BlendedStore(z, nearer, d, z_plane);
-        hn::BlendedStore(vid, hn::RebindMask(du, nearer), du, ids + origin + j * kTileSize + i);
-        won = true;
+        won |= DepthTestRow(d, covered, z, z_plane, ids + origin + j * kTileSize + i, id);
       }
     }
   }
@@ -938,13 +953,17 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
                              : DepthTest<8>(b, s, l, depth_planes[s], id_planes[s], id);
           if (!won) continue;
           const bool back = b.back & bit;
-          TileEntry& e = buf.entries.emplace_back();
+          const bool textured = object.textured_material(frame, material);
+          // Every field written once here and the entry copied in: an
+          // emplace_back() zeroed its 120 bytes first with a `rep stosq`,
+          // whose start-up alone cost more than the copy on AMD's Zen 2.
+          TileEntry e;
           e.shading = o.shading;
           e.back_face = back;
-          const bool textured = object.textured_material(frame, material);
           e.plain_color = (b.gouraud & bit) && !textured;
           e.material = material;
           for (int k = 0; k < 3; ++k) e.vertex[k] = static_cast<std::uint32_t>(b.vertex[k][l]);
+          e.bary = nullptr;
           // The pixels of an untextured Gouraud or flat entry read only its
           // colour planes, unless the frame is stylised (TileEntry::planes).
           if (textured || o.shading == ShadingMode::phong || frame.stylised)
@@ -954,12 +973,16 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
               e.planes.gx[j] = b.gx[k][l];
               e.planes.gy[j] = b.gy[k][l];
             }
-          e.bary = nullptr;
+          else
+            e.planes = {};
           if (b.gouraud & bit) {
             std::memcpy(e.color.c, b.color_c[l], sizeof e.color.c);
             std::memcpy(e.color.gx, b.color_gx[l], sizeof e.color.gx);
             std::memcpy(e.color.gy, b.color_gy[l], sizeof e.color.gy);
+          } else {
+            e.color = {};
           }
+          buf.entries.push_back(e);
         }
         next += static_cast<std::size_t>(b.count);
       }

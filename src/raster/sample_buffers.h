@@ -27,6 +27,7 @@ struct MixedPixel {
 struct SampleBuffers {
   static constexpr std::size_t kPlane = std::size_t(kTileSize) * kTileSize;
   static constexpr std::uint32_t kEmpty = ~0u;  // no triangle, as TileBuffers::kEmpty
+  static constexpr std::size_t kPlanePad = 16;
   int count = 0;
   std::vector<float> depth;        // count planes
   std::vector<std::uint32_t> id;   // count planes
@@ -37,8 +38,10 @@ struct SampleBuffers {
 
   void clear(int samples) {
     count = samples;
-    depth.assign(kPlane * samples, 1.0f);
-    id.assign(kPlane * samples, kEmpty);
+    // Padded as TileBuffers' planes are, for the depth test's whole-vector
+    // stores (rasterize_kernel.h, DepthTestRow).
+    depth.assign(kPlane * samples + kPlanePad, 1.0f);
+    id.assign(kPlane * samples + kPlanePad, kEmpty);
     mixed.resize(kPlane);
     sum.resize(3 * kPlane);
     mixed_pixels.resize(kPlane);  // sized once: no per-tile initialisation

@@ -127,10 +127,13 @@ struct PhongPoints : shading::PointArrays<kTileSize * kTileSize>, ShadowInputs<k
 
 struct TileBuffers {
   static constexpr std::uint32_t kEmpty = SampleBuffers::kEmpty;
-  float depth[kTileSize * kTileSize];
-  // Index into entries, per pixel; padded by 16 (zeroed once) so that the
-  // resolve may compare a row's ids 16 at a time past its end.
-  std::uint32_t id[kTileSize * kTileSize + 16]{};
+  // Both planes padded by 16 values (kPlanePad): the resolve compares a
+  // row's ids 16 at a time past its end, and the depth test may rewrite a
+  // whole vector of a row starting in the last one (rasterize_kernel.h,
+  // DepthTestRow).
+  static constexpr int kPlanePad = 16;
+  float depth[kTileSize * kTileSize + kPlanePad]{};
+  std::uint32_t id[kTileSize * kTileSize + kPlanePad]{};  // index into entries, per pixel
   std::vector<TileEntry> entries;
   std::vector<BlendTriangle> blend;  // in submission order until sorted back to front
   PhongPoints phong;

@@ -200,7 +200,9 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
       const float* table = c == 3 ? nullptr : rgb;  // alpha is linear
       const V top = Mix(Decode(w00, c, table), Decode(w10, c, table), alpha);
       const V bottom = Mix(Decode(w01, c, table), Decode(w11, c, table), alpha);
-      hn::BlendedStore(Mix(top, bottom, beta), in, d, res[m][c]);
+      // Blended into a whole store, not BlendedStore: AVX2's masked stores
+      // are microcoded on AMD's Zen 1-3, and res is this call's own array.
+      hn::Store(hn::IfThenElse(in, Mix(top, bottom, beta), hn::Load(d, res[m][c])), d, res[m][c]);
     }
   }
 }
