@@ -39,8 +39,8 @@ SrgbCodeTable::SrgbCodeTable() {
   for (std::uint32_t i = 0; i < std::size(ranges_); ++i) {
     const float first = std::bit_cast<float>(i << kShift);
     while (first >= threshold_[code + 1]) ++code;
-    ranges_[i] = static_cast<std::uint64_t>(code) |
-                 static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(threshold_[code + 1])) << 32;
+    const std::uint32_t step = std::bit_cast<std::uint32_t>(threshold_[code + 1]);  // +inf after 255
+    ranges_[i] = static_cast<std::uint32_t>(code) << kCodeShift | (step >> kShift == i ? step & kLowMask : kLowMask + 1);
   }
 }
 

@@ -14,25 +14,6 @@ HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// The table entries of `range`: codes and next steps' bits, one 64-bit
-// gather per pair of lanes.
-template <class DI, class VI>
-HWY_INLINE void Entries(DI di, const std::uint64_t* ranges, VI range, VI& code, VI& next) {
-#if HWY_TARGET == HWY_SCALAR
-  const std::uint64_t entry = ranges[hn::GetLane(range)];
-  code = hn::Set(di, static_cast<std::int32_t>(entry));
-  next = hn::Set(di, static_cast<std::int32_t>(entry >> 32));
-#else
-  const hn::Repartition<std::int64_t, DI> d64;
-  const hn::Half<DI> dh;
-  const auto base = reinterpret_cast<const std::int64_t*>(ranges);
-  const auto lo = hn::BitCast(di, hn::GatherIndex(d64, base, hn::PromoteTo(d64, hn::LowerHalf(dh, range))));
-  const auto hi = hn::BitCast(di, hn::GatherIndex(d64, base, hn::PromoteTo(d64, hn::UpperHalf(dh, range))));
-  code = hn::ConcatEven(di, hi, lo);
-  next = hn::ConcatOdd(di, hi, lo);
-#endif
-}
-
 void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uint8_t* out) {
   const hn::ScalableTag<float> d;
   const hn::RebindToSigned<decltype(d)> di;
@@ -41,13 +22,15 @@ void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uin
   const auto zero = hn::Zero(d);
   const auto below_one = hn::Set(d, 0x1.fffffep-1f);  // every value >= 1 has code 255
   const auto one = hn::Set(di, 1);
+  const auto low_mask = hn::Set(di, SrgbCodeTable::kLowMask), step_mask = hn::Set(di, SrgbCodeTable::kStepMask);
+  const auto* ranges = reinterpret_cast<const std::int32_t*>(table.ranges());
   const auto encode = [&](std::size_t i) {
     auto x = hn::LoadU(d, in + i);
     x = hn::Min(hn::IfThenElse(hn::Gt(x, zero), x, zero), below_one);  // NaN and negatives to 0
-    const auto range = hn::ShiftRight<SrgbCodeTable::kShift>(hn::BitCast(di, x));
-    hn::Vec<decltype(di)> code, next;
-    Entries(di, table.ranges(), range, code, next);
-    code = hn::Add(code, hn::IfThenElseZero(hn::RebindMask(di, hn::Ge(x, hn::BitCast(d, next))), one));
+    const auto bits = hn::BitCast(di, x);
+    const auto entry = hn::GatherIndex(di, ranges, hn::ShiftRight<SrgbCodeTable::kShift>(bits));
+    const auto before_step = hn::Lt(hn::And(bits, low_mask), hn::And(entry, step_mask));  // both below 2^17
+    const auto code = hn::Add(hn::ShiftRight<SrgbCodeTable::kCodeShift>(entry), hn::IfThenZeroElse(before_step, one));
     hn::StoreU(hn::DemoteTo(d8, code), d8, out + i);
   };
   if (n < N) {

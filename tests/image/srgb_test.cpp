@@ -77,7 +77,7 @@ TEST(ImageSrgb, EightBitTableHasAtMostOneStepPerRange) {
     const float first = std::bit_cast<float>(r << SrgbCodeTable::kShift);
     const float last = std::bit_cast<float>(((r + 1) << SrgbCodeTable::kShift) - 1);
     ASSERT_LE(reference_code(last) - reference_code(first), 1) << first;
-    ASSERT_EQ(static_cast<int>(table.ranges()[r] & 0xFFFFFFFFu), reference_code(first)) << first;
+    ASSERT_EQ(static_cast<int>(table.ranges()[r] >> SrgbCodeTable::kCodeShift), reference_code(first)) << first;
   }
 }
 
