@@ -954,10 +954,8 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           if (!won) continue;
           const bool back = b.back & bit;
           const bool textured = object.textured_material(frame, material);
-          // Every field written once here and the entry copied in: an
-          // emplace_back() zeroed its 120 bytes first with a `rep stosq`,
-          // whose start-up alone cost more than the copy on AMD's Zen 2.
-          TileEntry e;
+          // Every field written here (the entries grow without zeroing).
+          TileEntry& e = buf.entries.emplace_back();
           e.shading = o.shading;
           e.back_face = back;
           e.plain_color = (b.gouraud & bit) && !textured;
@@ -982,7 +980,6 @@ void RasterizeTile(const Frame& frame, const std::vector<SetupChunk>& chunks, in
           } else {
             e.color = {};
           }
-          buf.entries.push_back(e);
         }
         next += static_cast<std::size_t>(b.count);
       }

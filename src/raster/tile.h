@@ -4,6 +4,7 @@
 // tile's depth and id buffers; only then is each visible pixel shaded, once.
 // Shading after visibility gives the same image as shading every fragment
 // that passes an early depth test, without paying for overdraw.
+#include "memory/default_init_allocator.h"
 #include "raster/raster_triangle.h"
 #include "raster/sample_buffers.h"
 #include "raster/setup.h"
@@ -134,7 +135,9 @@ struct TileBuffers {
   static constexpr int kPlanePad = 16;
   float depth[kTileSize * kTileSize + kPlanePad]{};
   std::uint32_t id[kTileSize * kTileSize + kPlanePad]{};  // index into entries, per pixel
-  std::vector<TileEntry> entries;
+  // Grown without zeroing (memory/default_init_allocator.h): whoever adds
+  // an entry writes every field.
+  std::vector<TileEntry, memory::DefaultInitAllocator<TileEntry>> entries;
   std::vector<BlendTriangle> blend;  // in submission order until sorted back to front
   PhongPoints phong;
   TexturedBatch textured;  // textured Phong pixels awaiting their lighting (textured_shadows.h)
