@@ -6,6 +6,7 @@
 #include <hwy/highway.h>
 
 #include "raster/color_group.h"
+#include "raster/transpose_kernel.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace valgus::raster::HWY_NAMESPACE {
@@ -45,7 +46,6 @@ HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, i
   }
 #else
   const hn::CappedTag<float, 8> d;
-  const hn::Repartition<double, decltype(d)> dd;
   const hn::RebindToUnsigned<decltype(d)> du;
   constexpr int N = static_cast<int>(hn::MaxLanes(d));
   static_assert(N == 4 || N == 8, "one or two 128-bit blocks");
@@ -70,15 +70,10 @@ HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, i
         row[r] = hn::Add(hn::Add(hn::LoadU(d, lo.c), hn::Mul(hn::LoadU(d, lo.gx), vfx)), hn::Mul(hn::LoadU(d, lo.gy), vfy));
       }
     }
-    // The 4 x 4 transposition within each block.
-    const auto t0 = hn::BitCast(dd, hn::InterleaveLower(d, row[0], row[1]));  // r0 r1 g0 g1
-    const auto t1 = hn::BitCast(dd, hn::InterleaveLower(d, row[2], row[3]));  // r2 r3 g2 g3
-    const auto t2 = hn::BitCast(dd, hn::InterleaveUpper(d, row[0], row[1]));  // b0 b1 Q0 Q1
-    const auto t3 = hn::BitCast(dd, hn::InterleaveUpper(d, row[2], row[3]));  // b2 b3 Q2 Q3
-    const auto inv_q = hn::Div(one, hn::BitCast(d, hn::InterleaveUpper(dd, t2, t3)));
-    hn::StoreInterleaved3(hn::Mul(hn::BitCast(d, hn::InterleaveLower(dd, t0, t1)), inv_q),
-                          hn::Mul(hn::BitCast(d, hn::InterleaveUpper(dd, t0, t1)), inv_q),
-                          hn::Mul(hn::BitCast(d, hn::InterleaveLower(dd, t2, t3)), inv_q), d, rgb + 3 * j);
+    hn::Vec<decltype(d)> rgbq[4];
+    TransposeBlocks4(d, row, rgbq);
+    const auto inv_q = hn::Div(one, rgbq[3]);
+    hn::StoreInterleaved3(hn::Mul(rgbq[0], inv_q), hn::Mul(rgbq[1], inv_q), hn::Mul(rgbq[2], inv_q), d, rgb + 3 * j);
   }
 #endif
   return true;

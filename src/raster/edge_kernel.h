@@ -6,6 +6,7 @@
 #include <hwy/highway.h>
 
 #include "raster/raster_triangle.h"
+#include "raster/transpose_kernel.h"
 
 #include <cstdint>
 
@@ -57,6 +58,21 @@ HWY_INLINE void Corner(DI di, const std::int32_t* words, VI index, VI& x, VI& y)
   y = hn::ConcatOdd(di, hi, lo);
 #endif
 }
+
+#if HWY_TARGET == HWY_AVX2
+// Corner() for eight lanes whose vertex indices are index[l * stride]:
+// each vertex's record loaded whole and transposed (transpose_kernel.h),
+// instead of gathering; x and y are its first two words.
+HWY_INLINE void CornerRecords(DI di, const std::int32_t* words, const std::uint32_t* index, int stride, VI& x, VI& y) {
+  static_assert(hn::MaxLanes(DI()) == 8);
+  const hn::FixedTag<std::int32_t, 4> d4;
+  VI row[4], col[4];
+  for (int r = 0; r < 4; ++r)
+    row[r] = hn::Combine(di, hn::LoadU(d4, words + 4 * index[(r + 4) * stride]), hn::LoadU(d4, words + 4 * index[r * stride]));
+  TransposeBlocks4(di, row, col);
+  x = col[0], y = col[1];
+}
+#endif
 
 }  // namespace valgus::raster::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();

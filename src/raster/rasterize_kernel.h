@@ -16,6 +16,7 @@
 #include "raster/tile.h"
 #include "raster/tile_interpolate.h"
 #include "raster/transform.h"
+#include "raster/transpose_kernel.h"
 
 #include <algorithm>
 #include <bit>
@@ -667,15 +668,32 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   const hn::Half<DI> dhi;
   const hn::Half<decltype(df)> dhf;
   const hn::Repartition<double, decltype(df)> dd;
-  const std::int32_t* words = reinterpret_cast<const std::int32_t*>(f.screen.data());
   const float* floats = reinterpret_cast<const float*>(f.screen.data());
-  // Word indices of the vertices' x (ScreenVertex is four 32-bit words).
-  const VI i0 = hn::ShiftLeft<2>(hn::Load(di, b.vertex[0])), i1 = hn::ShiftLeft<2>(hn::Load(di, b.vertex[1])),
-           i2 = hn::ShiftLeft<2>(hn::Load(di, b.vertex[2]));
-  VI x0, y0, x1, y1, x2, y2;
-  x0 = hn::GatherIndex(di, words, i0), y0 = hn::GatherIndex(di, words + 1, i0);
-  x1 = hn::GatherIndex(di, words, i1), y1 = hn::GatherIndex(di, words + 1, i1);
-  x2 = hn::GatherIndex(di, words, i2), y2 = hn::GatherIndex(di, words + 1, i2);
+  // Each lane's vertices k = 0, 1, 2 (ScreenVertex: x, y as words, z, 1/w
+  // as floats).
+  VI vx_k[3], vy_k[3];
+  hn::Vec<decltype(df)> vz_k[3], vw_k[3];
+#if HWY_TARGET == HWY_AVX2
+  // A vertex is one 16-byte load, two lanes' to a vector, then transposed
+  // (TransposeBlocks4): 24 loads for the batch instead of 12 gathers of 8.
+  static_assert(hn::MaxLanes(df) == 8);
+  const hn::FixedTag<float, 4> d4;
+  for (int k = 0; k < 3; ++k) {
+    hn::Vec<decltype(df)> row[4], col[4];
+    for (int r = 0; r < 4; ++r)
+      row[r] = hn::Combine(df, hn::LoadU(d4, floats + 4 * b.vertex[k][r + 4]), hn::LoadU(d4, floats + 4 * b.vertex[k][r]));
+    TransposeBlocks4(df, row, col);
+    vx_k[k] = hn::BitCast(di, col[0]), vy_k[k] = hn::BitCast(di, col[1]), vz_k[k] = col[2], vw_k[k] = col[3];
+  }
+#else
+  const std::int32_t* words = reinterpret_cast<const std::int32_t*>(f.screen.data());
+  for (int k = 0; k < 3; ++k) {
+    const VI at = hn::ShiftLeft<2>(hn::Load(di, b.vertex[k]));  // word index of x
+    vx_k[k] = hn::GatherIndex(di, words, at), vy_k[k] = hn::GatherIndex(di, words + 1, at);
+    vz_k[k] = hn::GatherIndex(df, floats + 2, at), vw_k[k] = hn::GatherIndex(df, floats + 3, at);
+  }
+#endif
+  const VI x0 = vx_k[0], y0 = vy_k[0], x1 = vx_k[1], y1 = vy_k[1], x2 = vx_k[2], y2 = vy_k[2];
   const VI zero = hn::Zero(di), half = hn::Set(di, kSubpixel / 2);
   const MI lanes = hn::FirstN(di, static_cast<std::size_t>(b.count));
   const VI area = EdgeFunction(x0, y0, x1, y1, x2, y2);
@@ -683,7 +701,6 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   // Raster order: a back face swaps vertices 1 and 2.
   const VI rx1 = hn::IfThenElse(back, x2, x1), ry1 = hn::IfThenElse(back, y2, y1);
   const VI rx2 = hn::IfThenElse(back, x1, x2), ry2 = hn::IfThenElse(back, y1, y2);
-  const VI ri1 = hn::IfThenElse(back, i2, i1), ri2 = hn::IfThenElse(back, i1, i2);
   const VI lo_x = hn::Min(hn::Min(x0, x1), x2), hi_x = hn::Max(hn::Max(x0, x1), x2);
   const VI lo_y = hn::Min(hn::Min(y0, y1), y2), hi_y = hn::Max(hn::Max(y0, y1), y2);
   const VI near_limit = hn::Set(di, 64 * kSubpixel), box_limit = hn::Set(di, BatchBox(kSamples));
@@ -735,10 +752,10 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   const VI vx[3] = {x0, rx1, rx2}, vy[3] = {y0, ry1, ry2};
   // Depth: z0 + float(E1) dz1 + float(E2) dz2, with dz_k = float((z_k - z0) / 2A)
   // as in rasterize(); 1 / 2A, dz and the planes in double as there.
-  const auto z0 = hn::GatherIndex(df, floats + 2, i0);
-  const auto z1 = hn::GatherIndex(df, floats + 2, ri1), z2 = hn::GatherIndex(df, floats + 2, ri2);
-  const decltype(z0) inv_w[3] = {hn::GatherIndex(df, floats + 3, i0), hn::GatherIndex(df, floats + 3, ri1),
-                                 hn::GatherIndex(df, floats + 3, ri2)};
+  const auto fback = hn::RebindMask(df, back);
+  const auto z0 = vz_k[0];
+  const auto z1 = hn::IfThenElse(fback, vz_k[2], vz_k[1]), z2 = hn::IfThenElse(fback, vz_k[1], vz_k[2]);
+  const decltype(z0) inv_w[3] = {vw_k[0], hn::IfThenElse(fback, vw_k[2], vw_k[1]), hn::IfThenElse(fback, vw_k[1], vw_k[2])};
   const VI rarea = hn::IfThenElse(back, hn::Neg(area), area);
   const auto dzr1 = hn::Sub(z1, z0), dzr2 = hn::Sub(z2, z0);
   // The planes' origin: the box's first centre (bary_planes() in

@@ -19,7 +19,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 void Setup(SetupBlock& b) {
   const DI di;
-  const DU du;
+  [[maybe_unused]] const DU du;  // not on AVX2 (CornerRecords, the bit loop)
   const int N = static_cast<int>(hn::Lanes(di));
   const std::int32_t* words = reinterpret_cast<const std::int32_t*>(b.screen);
   static_assert(sizeof(ScreenVertex) == 4 * sizeof(std::int32_t));
@@ -30,12 +30,19 @@ void Setup(SetupBlock& b) {
   const VI near_limit = hn::Set(di, 128 * kSubpixel), small_limit = hn::Set(di, 2 * kSubpixel);
   int kept = 0, i = 0;
   for (; i + N <= b.count; i += N) {
+    VI x0, y0, x1, y1, x2, y2;
+#if HWY_TARGET == HWY_AVX2
+    const std::uint32_t* index = &b.triangles[i].x;
+    CornerRecords(di, words, index, 3, x0, y0);
+    CornerRecords(di, words, index + 1, 3, x1, y1);
+    CornerRecords(di, words, index + 2, 3, x2, y2);
+#else
     hn::Vec<DU> t0, t1, t2;
     hn::LoadInterleaved3(du, &b.triangles[i].x, t0, t1, t2);
-    VI x0, y0, x1, y1, x2, y2;
     Corner(di, words, hn::BitCast(di, t0), x0, y0);
     Corner(di, words, hn::BitCast(di, t1), x1, y1);
     Corner(di, words, hn::BitCast(di, t2), x2, y2);
+#endif
     // A vertex outside the view volume (x == kOutsideX) sends the triangle
     // to the scalar path, which culls or clips it by its outcodes.
     const MI crossing = hn::Or(hn::Or(hn::Eq(x0, outside_x), hn::Eq(x1, outside_x)), hn::Eq(x2, outside_x));
