@@ -49,6 +49,10 @@ struct ObjectFrame {
 // places after every other object's (Frame): values[i] is frame vertex
 // first + i's, so the other objects' vertices take no room here.
 struct VertexColors {
+  // values holds one colour more than there are vertices (when there are
+  // any), so that the last colour too may be read as four floats (the
+  // rasterizer's small-triangle batch, GouraudPlanes).
+  static constexpr std::uint32_t kSpare = 1;
   std::uint32_t first = 0;
   std::vector<glm::vec3> values;
   bool empty() const { return values.empty(); }

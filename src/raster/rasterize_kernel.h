@@ -617,7 +617,7 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
 
 // set_color_planes() for the batch's Gouraud lanes: the planes put back in
 // the order of the vertices they interpolate from (a back face's raster
-// vertices 1 and 2 are its vertices 2 and 1), each vertex's colour gathered
+// vertices 1 and 2 are its vertices 2 and 1), each vertex's colour read
 // (a double-sided back face's from color_back), then the same sums in the
 // same order.
 template <class V>
@@ -627,7 +627,7 @@ HWY_INLINE void GouraudPlanes(const Frame& f, DI di, MI back, const V (&c)[3], c
   std::uint8_t bytes[8];
   std::memcpy(bytes, &b.gouraud, sizeof bytes);
   const MI gouraud = hn::LoadMaskBits(di, bytes);
-  const MI front_lanes = hn::AndNot(back, gouraud), back_lanes = hn::And(back, gouraud);
+  const MI back_lanes = hn::And(back, gouraud);
   const bool any_back = !hn::AllFalse(di, back_lanes);
   const auto fback = hn::RebindMask(df, back);
   const V qc[3] = {c[0], hn::IfThenElse(fback, c[2], c[1]), hn::IfThenElse(fback, c[1], c[2])};
@@ -637,15 +637,37 @@ HWY_INLINE void GouraudPlanes(const Frame& f, DI di, MI back, const V (&c)[3], c
   const float* back_rgb = any_back ? &f.color_back.values[0].x : front_rgb;
   const VI first = hn::Set(di, static_cast<std::int32_t>(f.color_front.first)), three = hn::Set(di, 3);
   V color[3][3];  // [vertex][channel]
+#if HWY_TARGET == HWY_AVX2
+  // Each lane's colour loaded as four floats (the next colour's red, or
+  // VertexColors' spare element, in the fourth) and transposed
+  // (TransposeBlocks4): 24 loads for the batch instead of 9 gathers of 8,
+  // or 18 with back faces. Lanes that are not Gouraud read colour 0.
+  const hn::FixedTag<float, 4> d4;
+  alignas(32) std::int32_t offsets[3][kBatch];
+  for (int k = 0; k < 3; ++k)
+    hn::Store(hn::IfThenElseZero(gouraud, hn::Mul(hn::Sub(hn::Load(di, b.vertex[k]), first), three)), di, offsets[k]);
+  const std::uint64_t back_bits = any_back ? Bits(di, back_lanes) : 0;
+  const auto colour = [&](int k, int l) {
+    return hn::LoadU(d4, (back_bits >> l & 1 ? back_rgb : front_rgb) + offsets[k][l]);
+  };
+  for (int k = 0; k < 3; ++k) {
+    V row[4], col[4];
+    for (int r = 0; r < 4; ++r) row[r] = hn::Combine(df, colour(k, r + 4), colour(k, r));
+    TransposeBlocks4(df, row, col);
+    for (int i = 0; i < 3; ++i) color[k][i] = col[i];
+  }
+#else
   for (int k = 0; k < 3; ++k) {
     const VI offset = hn::Mul(hn::Sub(hn::Load(di, b.vertex[k]), first), three);
-    const VI at_front = hn::IfThenElseZero(front_lanes, offset), at_back = hn::IfThenElseZero(back_lanes, offset);
+    const VI at_front = hn::IfThenElseZero(hn::AndNot(back, gouraud), offset);
+    const VI at_back = hn::IfThenElseZero(back_lanes, offset);
     for (int i = 0; i < 3; ++i) {
       color[k][i] = hn::GatherIndex(df, front_rgb + i, at_front);
       if (any_back)
         color[k][i] = hn::IfThenElse(hn::RebindMask(df, back_lanes), hn::GatherIndex(df, back_rgb + i, at_back), color[k][i]);
     }
   }
+#endif
   const auto mix = [&](const V (&q)[3], int i) {
     return hn::Add(hn::Add(hn::Mul(q[0], color[0][i]), hn::Mul(q[1], color[1][i])), hn::Mul(q[2], color[2][i]));
   };

@@ -74,8 +74,10 @@ void prepare_frame(const Scene& scene, const View& view, Frame& frame) {
   memory::resize_on_huge_pages(frame.world_normal, phong_end);
   const std::uint32_t gouraud = vertices - flat_end;
   frame.color_front.first = frame.color_back.first = flat_end;
-  memory::resize_on_huge_pages(frame.color_front.values, gouraud);
-  memory::resize_on_huge_pages(frame.color_back.values, double_sided ? gouraud : 0);
+  // One spare colour past the last (VertexColors::kSpare).
+  const std::uint32_t colors = gouraud ? gouraud + VertexColors::kSpare : 0;
+  memory::resize_on_huge_pages(frame.color_front.values, colors);
+  memory::resize_on_huge_pages(frame.color_back.values, double_sided ? colors : 0);
   // A depth map reads UVs only for its alpha tests.
   const std::size_t textured_vertices = (view.depth_only ? alpha_tested : textured) ? vertices : 0;
   memory::resize_on_huge_pages(frame.uv0, textured_vertices);

@@ -55,7 +55,7 @@ TEST(RasterVertexGroups, VertexBasesAndArrayLengthsFollowTheGroups) {
   EXPECT_EQ(f.world_normal.size(), 10u);    // the Phong group
   EXPECT_EQ(f.world_position.size(), 15u);  // Phong and flat
   EXPECT_EQ(f.color_front.first, 15u);
-  EXPECT_EQ(f.color_front.values.size(), 3u);
+  EXPECT_EQ(f.color_front.values.size(), 3u + VertexColors::kSpare);  // the Gouraud group, and the spare
   EXPECT_TRUE(f.color_back.empty());  // no double-sided material
 }
 
@@ -73,8 +73,8 @@ TEST(RasterVertexGroups, DoubleSidedGouraudHasBackColoursForItsGroupOnly) {
   EXPECT_TRUE(f.world_normal.empty());
   EXPECT_EQ(f.world_position.size(), 7u);
   EXPECT_EQ(f.color_back.first, 7u);
-  EXPECT_EQ(f.color_back.values.size(), 4u);
-  EXPECT_EQ(f.color_front.values.size(), 4u);
+  EXPECT_EQ(f.color_back.values.size(), 4u + VertexColors::kSpare);
+  EXPECT_EQ(f.color_front.values.size(), 4u + VertexColors::kSpare);
 }
 
 // Four quads side by side, submitted Gouraud (front), flat, Gouraud (back
