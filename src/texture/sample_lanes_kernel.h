@@ -60,16 +60,26 @@ HWY_INLINE VI Wrap(VI i, int size, TextureWrap mode) {
   return hn::And(i, hn::Set(di, size - 1));
 }
 
-// Channel c of four packed codes: sRGB by the 256-entry table (a gather),
+// Channel c of four packed codes: sRGB by the 256-entry table (a gather,
+// or on AVX2 eight loads),
 // linear as code / 255 in float, which is the linear table's value
 // float(code / 255.0) for every code (one correctly rounded division of
 // the same quotient; SampleLanes tests all 256) and costs no loads.
-HWY_INLINE V Decode(VU word, int c, const float* srgb) {
+// tap_words: the same codes in memory (for the AVX2 copy's table loads).
+HWY_INLINE V Decode(VU word, const std::uint32_t* tap_words, int c, const float* srgb) {
   const D d;
   const DI di;
   const DU du;
   const VI code = hn::BitCast(di, hn::And(hn::ShiftRightSame(word, 8 * c), hn::Set(du, 0xffu)));
+#if HWY_TARGET == HWY_AVX2
+  // Eight scalar table loads instead of a gather (see the texel loads in
+  // FilterLevel).
+  const auto at = [&](int l) { return srgb[(tap_words[l] >> (8 * c)) & 0xffu]; };
+  if (srgb) return V{_mm256_setr_ps(at(0), at(1), at(2), at(3), at(4), at(5), at(6), at(7))};
+#else
+  (void)tap_words;
   if (srgb) return hn::GatherIndex(d, srgb, code);
+#endif
   return hn::Div(hn::ConvertTo(d, code), hn::Set(d, 255.0f));
 }
 
@@ -182,6 +192,18 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
   // maps are then in flight together (they wait for memory; the decoding
   // after them for nothing).
   alignas(64) std::uint32_t words[kMaxMaps][4][kMaxLanes];
+#if HWY_TARGET == HWY_AVX2
+  // Scalar loads instead of gathers on AVX2. On AMD's Zen 2 an
+  // 8-lane gather costs no less than its eight loads, and a gather waits
+  // for its slowest miss where the loads do not wait for each other.
+  alignas(32) std::int32_t at[4][kMaxLanes];
+  hn::Store(k00, di, at[0]), hn::Store(k10, di, at[1]), hn::Store(k01, di, at[2]), hn::Store(k11, di, at[3]);
+  for (int m = 0; m < map_count; ++m) {
+    const std::uint32_t* codes = maps[m].texture->levels[static_cast<std::size_t>(level)].rgba8.data();
+    for (int tap = 0; tap < 4; ++tap)
+      for (int l = 0; l < 8; ++l) words[m][tap][l] = codes[at[tap][l]];
+  }
+#else
   for (int m = 0; m < map_count; ++m) {
     const std::uint32_t* codes = maps[m].texture->levels[static_cast<std::size_t>(level)].rgba8.data();
     hn::Store(hn::GatherIndex(du, codes, k00), du, words[m][0]);
@@ -189,6 +211,7 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
     hn::Store(hn::GatherIndex(du, codes, k01), du, words[m][2]);
     hn::Store(hn::GatherIndex(du, codes, k11), du, words[m][3]);
   }
+#endif
   const TexelCodeTables& tables = texel_code_tables();
   for (int m = 0; m < map_count; ++m) {
     const Texture& texture = *maps[m].texture;
@@ -198,8 +221,8 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, int level, M in
     for (int c = 0; c < 4; ++c) {
       if (!(maps[m].channels & (1u << c))) continue;
       const float* table = c == 3 ? nullptr : rgb;  // alpha is linear
-      const V top = Mix(Decode(w00, c, table), Decode(w10, c, table), alpha);
-      const V bottom = Mix(Decode(w01, c, table), Decode(w11, c, table), alpha);
+      const V top = Mix(Decode(w00, words[m][0], c, table), Decode(w10, words[m][1], c, table), alpha);
+      const V bottom = Mix(Decode(w01, words[m][2], c, table), Decode(w11, words[m][3], c, table), alpha);
       // Blended into a whole store, not BlendedStore: AVX2's masked stores
       // are microcoded on AMD's Zen 1-3, and res is this call's own array.
       hn::Store(hn::IfThenElse(in, Mix(top, bottom, beta), hn::Load(d, res[m][c])), d, res[m][c]);
