@@ -28,7 +28,17 @@ void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uin
     auto x = hn::LoadU(d, in + i);
     x = hn::Min(hn::IfThenElse(hn::Gt(x, zero), x, zero), below_one);  // NaN and negatives to 0
     const auto bits = hn::BitCast(di, x);
-    const auto entry = hn::GatherIndex(di, ranges, hn::ShiftRight<SrgbCodeTable::kShift>(bits));
+    const auto range = hn::ShiftRight<SrgbCodeTable::kShift>(bits);
+#if HWY_TARGET == HWY_AVX2
+    // Eight scalar loads instead of a gather: on AMD's Zen 2 a gather of
+    // eight costs more than its loads (docs/performance.md, rows 74-75).
+    alignas(32) std::int32_t at[8];
+    hn::Store(range, di, at);
+    const auto entry = hn::Vec<decltype(di)>{_mm256_setr_epi32(ranges[at[0]], ranges[at[1]], ranges[at[2]], ranges[at[3]],
+                                                               ranges[at[4]], ranges[at[5]], ranges[at[6]], ranges[at[7]])};
+#else
+    const auto entry = hn::GatherIndex(di, ranges, range);
+#endif
     const auto before_step = hn::Lt(hn::And(bits, low_mask), hn::And(entry, step_mask));  // both below 2^17
     const auto code = hn::Add(hn::ShiftRight<SrgbCodeTable::kCodeShift>(entry), hn::IfThenZeroElse(before_step, one));
     hn::StoreU(hn::DemoteTo(d8, code), d8, out + i);
