@@ -589,7 +589,6 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
   const auto lane_e1 = hn::Mul(lane, hn::Set(du, std::uint32_t(b.e1_x[l])));
   const auto lane_e2 = hn::Mul(lane, hn::Set(du, std::uint32_t(b.e2_x[l])));
   const auto vz0 = hn::Set(d, b.z0[l]), vdz1 = hn::Set(d, b.dz1[l]), vdz2 = hn::Set(d, b.dz2[l]);
-  const auto stride = hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch));  // b.z's next centre of the row
   for (int w = 0; w < kWords / 2; ++w) {
     const std::uint64_t bits = pairs[w];
     for (int r = 0; r < kRowsPerPair && bits >> (kBox * r); ++r) {
@@ -602,7 +601,16 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
         const auto covered = hn::LoadMaskBits(d, in_bytes);
         float* z_plane = depth + origin + j * kTileSize + i;
         const auto z = [&] {
-          if constexpr (kBox == 8) return hn::GatherIndex(d, &b.z[s * 64 + kBox * j + i][l], stride);
+          if constexpr (kBox == 8) {
+            const float* z = &b.z[s * 64 + kBox * j + i][l];
+#if HWY_TARGET == HWY_AVX2
+            // Eight loads, not a gather (docs/performance.md, rows 74-75).
+            return hn::Vec<decltype(d)>{_mm256_setr_ps(z[0], z[kBatch], z[2 * kBatch], z[3 * kBatch], z[4 * kBatch],
+                                                       z[5 * kBatch], z[6 * kBatch], z[7 * kBatch])};
+#else
+            return hn::GatherIndex(d, z, hn::Mul(hn::Iota(di, 0), hn::Set(di, kBatch)));  // the row's next centres
+#endif
+          }
           const auto [e1, e2] = edge(i, j);
           const auto at1 = hn::BitCast(di, hn::Add(hn::Set(du, static_cast<std::uint32_t>(e1)), lane_e1));
           const auto at2 = hn::BitCast(di, hn::Add(hn::Set(du, static_cast<std::uint32_t>(e2)), lane_e2));
