@@ -40,7 +40,8 @@ SrgbCodeTable::SrgbCodeTable() {
     const float first = std::bit_cast<float>(i << kShift);
     while (first >= threshold_[code + 1]) ++code;
     const std::uint32_t step = std::bit_cast<std::uint32_t>(threshold_[code + 1]);  // +inf after 255
-    ranges_[i] = static_cast<std::uint32_t>(code) << kCodeShift | (step >> kShift == i ? step & kLowMask : kLowMask + 1);
+    const std::uint32_t step_low = step >> kShift == i ? step & kLowMask : kLowMask + 1;
+    ranges_[i] = static_cast<std::uint32_t>(code) << kCodeShift | step_low;
   }
 }
 

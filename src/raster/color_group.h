@@ -23,8 +23,9 @@ namespace valgus::raster {
 // unspecified). Returns the coloured groups, bit g for group g; the other
 // groups' rgb may be partly written. ids is read up to the last group's
 // end. all_plain: every entry is plain-colour, so the kinds need no check
-// (the check waited for the entries more than anything else). One call a row, not a group: the call through the
-// instruction-set dispatch was a sixth of a group's cost.
+// (the check waited for the entries more than anything else). One call a
+// row, not a group: the call through the instruction-set dispatch was a
+// sixth of a group's cost.
 std::uint32_t color_groups(const TileEntry* entries, const std::uint32_t* ids, int width, int ly, float* rgb,
                            bool all_plain);
 

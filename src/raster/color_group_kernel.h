@@ -16,7 +16,9 @@ constexpr int kGroup = 16;
 
 // One pixel's planes' values (Q r, Q g, Q b, Q) at (fx, fy): (c + gx fx) +
 // gy fy, gouraud_color()'s order.
-HWY_INLINE float PlaneAt(const ColorPlanes& p, int k, float fx, float fy) { return p.c[k] + p.gx[k] * fx + p.gy[k] * fy; }
+HWY_INLINE float PlaneAt(const ColorPlanes& p, int k, float fx, float fy) {
+  return p.c[k] + p.gx[k] * fx + p.gy[k] * fy;
+}
 
 // Pixels lx .. lx + 15 of the row (lx a multiple of 16), ids[0 .. 15] their
 // ids: their colours to rgb[0 .. 47], or false as soon as an id names an
@@ -27,8 +29,9 @@ HWY_INLINE float PlaneAt(const ColorPlanes& p, int k, float fx, float fy) { retu
 // pixels to a 256-bit vector (pixels i and i + 4 of the eight, one per
 // 128-bit block), evaluated, then transposed within the blocks into R, G,
 // B and Q of eight pixels, which take one division. Gathering each plane
-// lane by lane instead, twelve gathers of eight, cost three times its
-// instruction share on AMD's Zen 2, where a gather is a dozen cycles.
+// lane by lane instead, twelve gathers of eight, took three times its
+// share of the instructions in time on AMD's Zen 2 (docs/performance.md,
+// row 69).
 HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, int lx, int ly, float* rgb,
                            bool all_plain) {
   const auto entry = [&](int i) -> const TileEntry& {
@@ -62,12 +65,15 @@ HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, i
       const float fx = float(lx + j + r);
       if constexpr (N == 8) {
         const ColorPlanes& hi = entry(j + r + 4).color;
-        const auto two = [&](const float* a, const float* b) { return hn::Combine(d, hn::LoadU(d4, b), hn::LoadU(d4, a)); };
+        const auto two = [&](const float* a, const float* b) {
+          return hn::Combine(d, hn::LoadU(d4, b), hn::LoadU(d4, a));
+        };
         const auto vfx = hn::Combine(d, hn::Set(d4, fx + 4.0f), hn::Set(d4, fx));
         row[r] = hn::Add(hn::Add(two(lo.c, hi.c), hn::Mul(two(lo.gx, hi.gx), vfx)), hn::Mul(two(lo.gy, hi.gy), vfy));
       } else {
         const auto vfx = hn::Set(d, fx);
-        row[r] = hn::Add(hn::Add(hn::LoadU(d, lo.c), hn::Mul(hn::LoadU(d, lo.gx), vfx)), hn::Mul(hn::LoadU(d, lo.gy), vfy));
+        row[r] = hn::Add(hn::Add(hn::LoadU(d, lo.c), hn::Mul(hn::LoadU(d, lo.gx), vfx)),
+                         hn::Mul(hn::LoadU(d, lo.gy), vfy));
       }
     }
     hn::Vec<decltype(d)> rgbq[4];

@@ -64,12 +64,8 @@ HWY_INLINE void Corner(DI di, const std::int32_t* words, VI index, VI& x, VI& y)
 // each vertex's record loaded whole and transposed (transpose_kernel.h),
 // instead of gathering; x and y are its first two words.
 HWY_INLINE void CornerRecords(DI di, const std::int32_t* words, const std::uint32_t* index, int stride, VI& x, VI& y) {
-  static_assert(hn::MaxLanes(DI()) == 8);
-  const hn::FixedTag<std::int32_t, 4> d4;
-  VI row[4], col[4];
-  for (int r = 0; r < 4; ++r)
-    row[r] = hn::Combine(di, hn::LoadU(d4, words + 4 * index[(r + 4) * stride]), hn::LoadU(d4, words + 4 * index[r * stride]));
-  TransposeBlocks4(di, row, col);
+  VI col[4];
+  LoadRecords8(di, [&](int l) { return words + 4 * index[l * stride]; }, col);
   x = col[0], y = col[1];
 }
 #endif

@@ -139,12 +139,13 @@ inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
 
 // The depth test of one row of covered centres: where z is nearer than
 // the row's depths, the depth and id are replaced. Returns whether any
-// were. AVX2's masked stores (vmaskmovps) are microcoded on AMD's Zen 1-3,
-// a dozen cycles each; there the row's old values are blended in and the
-// whole vector stored, which rewrites the uncovered lanes with what they
-// held. That is safe because the planes are this thread's tile's own,
-// padded past their end (TileBuffers, SampleBuffers). Other targets keep
-// the masked stores: AVX-512's are single instructions.
+// were. AVX2's masked stores (vmaskmovps) are microcoded on AMD's Zen 1-3
+// (4.6-6.5 ns a store on Zen 2, docs/performance.md row 68); there the
+// row's old values are blended in and the whole vector stored, which
+// rewrites the uncovered lanes with what they held. That is safe because
+// the planes are this thread's tile's own, padded past their end
+// (TileBuffers, SampleBuffers). Other targets keep the masked stores:
+// AVX-512's are single instructions.
 template <class D, class M, class V>
 HWY_INLINE bool DepthTestRow(D d, M covered, V z, float* depth, std::uint32_t* ids, std::uint32_t id) {
   const hn::RebindToUnsigned<D> du;
@@ -604,7 +605,7 @@ HWY_INLINE bool DepthTest(const SmallBatch& b, int s, int l, float* depth, std::
           if constexpr (kBox == 8) {
             const float* z = &b.z[s * 64 + kBox * j + i][l];
 #if HWY_TARGET == HWY_AVX2
-            // Eight loads, not a gather (docs/performance.md, rows 74-75).
+            // Eight loads, not a gather (docs/performance.md, row 76).
             return hn::Vec<decltype(d)>{_mm256_setr_ps(z[0], z[kBatch], z[2 * kBatch], z[3 * kBatch], z[4 * kBatch],
                                                        z[5 * kBatch], z[6 * kBatch], z[7 * kBatch])};
 #else
@@ -648,20 +649,15 @@ HWY_INLINE void GouraudPlanes(const Frame& f, DI di, MI back, const V (&c)[3], c
 #if HWY_TARGET == HWY_AVX2
   // Each lane's colour loaded as four floats (the next colour's red, or
   // VertexColors' spare element, in the fourth) and transposed
-  // (TransposeBlocks4): 24 loads for the batch instead of 9 gathers of 8,
-  // or 18 with back faces. Lanes that are not Gouraud read colour 0.
-  const hn::FixedTag<float, 4> d4;
+  // (LoadRecords8): 24 loads for the batch instead of 9 gathers of 8, or
+  // 18 with back faces. Lanes that are not Gouraud read colour 0.
   alignas(32) std::int32_t offsets[3][kBatch];
   for (int k = 0; k < 3; ++k)
     hn::Store(hn::IfThenElseZero(gouraud, hn::Mul(hn::Sub(hn::Load(di, b.vertex[k]), first), three)), di, offsets[k]);
   const std::uint64_t back_bits = any_back ? Bits(di, back_lanes) : 0;
-  const auto colour = [&](int k, int l) {
-    return hn::LoadU(d4, (back_bits >> l & 1 ? back_rgb : front_rgb) + offsets[k][l]);
-  };
   for (int k = 0; k < 3; ++k) {
-    V row[4], col[4];
-    for (int r = 0; r < 4; ++r) row[r] = hn::Combine(df, colour(k, r + 4), colour(k, r));
-    TransposeBlocks4(df, row, col);
+    V col[4];
+    LoadRecords8(df, [&](int l) { return (back_bits >> l & 1 ? back_rgb : front_rgb) + offsets[k][l]; }, col);
     for (int i = 0; i < 3; ++i) color[k][i] = col[i];
   }
 #else
@@ -672,7 +668,8 @@ HWY_INLINE void GouraudPlanes(const Frame& f, DI di, MI back, const V (&c)[3], c
     for (int i = 0; i < 3; ++i) {
       color[k][i] = hn::GatherIndex(df, front_rgb + i, at_front);
       if (any_back)
-        color[k][i] = hn::IfThenElse(hn::RebindMask(df, back_lanes), hn::GatherIndex(df, back_rgb + i, at_back), color[k][i]);
+        color[k][i] =
+            hn::IfThenElse(hn::RebindMask(df, back_lanes), hn::GatherIndex(df, back_rgb + i, at_back), color[k][i]);
     }
   }
 #endif
@@ -704,15 +701,11 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   VI vx_k[3], vy_k[3];
   hn::Vec<decltype(df)> vz_k[3], vw_k[3];
 #if HWY_TARGET == HWY_AVX2
-  // A vertex is one 16-byte load, two lanes' to a vector, then transposed
-  // (TransposeBlocks4): 24 loads for the batch instead of 12 gathers of 8.
-  static_assert(hn::MaxLanes(df) == 8);
-  const hn::FixedTag<float, 4> d4;
+  // A vertex is one 16-byte load, then transposed (LoadRecords8): 24 loads
+  // for the batch instead of 12 gathers of 8.
   for (int k = 0; k < 3; ++k) {
-    hn::Vec<decltype(df)> row[4], col[4];
-    for (int r = 0; r < 4; ++r)
-      row[r] = hn::Combine(df, hn::LoadU(d4, floats + 4 * b.vertex[k][r + 4]), hn::LoadU(d4, floats + 4 * b.vertex[k][r]));
-    TransposeBlocks4(df, row, col);
+    hn::Vec<decltype(df)> col[4];
+    LoadRecords8(df, [&](int l) { return floats + 4 * b.vertex[k][l]; }, col);
     vx_k[k] = hn::BitCast(di, col[0]), vy_k[k] = hn::BitCast(di, col[1]), vz_k[k] = col[2], vw_k[k] = col[3];
   }
 #else
@@ -785,7 +778,8 @@ void SmallTriangles(const Frame& f, const TileRect& rect, const SamplePattern* p
   const auto fback = hn::RebindMask(df, back);
   const auto z0 = vz_k[0];
   const auto z1 = hn::IfThenElse(fback, vz_k[2], vz_k[1]), z2 = hn::IfThenElse(fback, vz_k[1], vz_k[2]);
-  const decltype(z0) inv_w[3] = {vw_k[0], hn::IfThenElse(fback, vw_k[2], vw_k[1]), hn::IfThenElse(fback, vw_k[1], vw_k[2])};
+  const decltype(z0) inv_w[3] = {vw_k[0], hn::IfThenElse(fback, vw_k[2], vw_k[1]),
+                                 hn::IfThenElse(fback, vw_k[1], vw_k[2])};
   const VI rarea = hn::IfThenElse(back, hn::Neg(area), area);
   const auto dzr1 = hn::Sub(z1, z0), dzr2 = hn::Sub(z2, z0);
   // The planes' origin: the box's first centre (bary_planes() in

@@ -34,8 +34,8 @@ void Encode(const SrgbCodeTable& table, const float* in, std::size_t n, std::uin
     // eight costs more than its loads (docs/performance.md, rows 74-75).
     alignas(32) std::int32_t at[8];
     hn::Store(range, di, at);
-    const auto entry = hn::Vec<decltype(di)>{_mm256_setr_epi32(ranges[at[0]], ranges[at[1]], ranges[at[2]], ranges[at[3]],
-                                                               ranges[at[4]], ranges[at[5]], ranges[at[6]], ranges[at[7]])};
+    const auto entry = hn::Vec<decltype(di)>{_mm256_setr_epi32(
+        ranges[at[0]], ranges[at[1]], ranges[at[2]], ranges[at[3]], ranges[at[4]], ranges[at[5]], ranges[at[6]], ranges[at[7]])};
 #else
     const auto entry = hn::GatherIndex(di, ranges, range);
 #endif

@@ -26,6 +26,18 @@ HWY_INLINE void TransposeBlocks4(D d, const V (&row)[4], V (&col)[4]) {
   col[2] = hn::BitCast(d, hn::InterleaveLower(dd, t2, t3));
   col[3] = hn::BitCast(d, hn::InterleaveUpper(dd, t2, t3));
 }
+
+// Eight lanes' records, record(l) pointing at lane l's four values, loaded
+// whole (two to a vector) and transposed: col[c] holds value c of each
+// lane's record.
+template <class D, class Record, class V = hn::Vec<D>>
+HWY_INLINE void LoadRecords8(D d, Record record, V (&col)[4]) {
+  static_assert(hn::MaxLanes(D()) == 8, "two 128-bit blocks");
+  const hn::FixedTag<hn::TFromD<D>, 4> d4;
+  V row[4];
+  for (int r = 0; r < 4; ++r) row[r] = hn::Combine(d, hn::LoadU(d4, record(r + 4)), hn::LoadU(d4, record(r)));
+  TransposeBlocks4(d, row, col);
+}
 #endif
 
 }  // namespace valgus::raster::HWY_NAMESPACE
