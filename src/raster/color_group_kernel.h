@@ -20,6 +20,25 @@ HWY_INLINE float PlaneAt(const ColorPlanes& p, int k, float fx, float fy) {
   return p.c[k] + p.gx[k] * fx + p.gy[k] * fy;
 }
 
+#if HWY_TARGET != HWY_SCALAR
+// Row r of ColorGroup's transposition: pixel lo's (Q r, Q g, Q b, Q) at
+// (fx, fy), and with two 128-bit blocks pixel hi's (4 pixels on) in the
+// upper one. (A template, so that only the branch for the target's width
+// is compiled.)
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V PlaneRow(D d, const ColorPlanes& lo, const ColorPlanes& hi, float fx, V fy) {
+  if constexpr (hn::MaxLanes(D()) == 8) {
+    const hn::FixedTag<float, 4> d4;
+    const auto two = [&](const float* a, const float* b) { return hn::Combine(d, hn::LoadU(d4, b), hn::LoadU(d4, a)); };
+    const V vfx = hn::Combine(d, hn::Set(d4, fx + 4.0f), hn::Set(d4, fx));
+    return hn::Add(hn::Add(two(lo.c, hi.c), hn::Mul(two(lo.gx, hi.gx), vfx)), hn::Mul(two(lo.gy, hi.gy), fy));
+  } else {
+    const V vfx = hn::Set(d, fx);
+    return hn::Add(hn::Add(hn::LoadU(d, lo.c), hn::Mul(hn::LoadU(d, lo.gx), vfx)), hn::Mul(hn::LoadU(d, lo.gy), fy));
+  }
+}
+#endif
+
 // Pixels lx .. lx + 15 of the row (lx a multiple of 16), ids[0 .. 15] their
 // ids: their colours to rgb[0 .. 47], or false as soon as an id names an
 // entry of another kind. An empty pixel reads entry 0 (there is one: the
@@ -52,7 +71,6 @@ HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, i
   const hn::RebindToUnsigned<decltype(d)> du;
   constexpr int N = static_cast<int>(hn::MaxLanes(d));
   static_assert(N == 4 || N == 8, "one or two 128-bit blocks");
-  const hn::FixedTag<float, 4> d4;
   const auto empty_id = hn::Set(du, TileBuffers::kEmpty);
   const auto vfy = hn::Set(d, fy), one = hn::Set(d, 1.0f);
   for (int j = 0; j < kGroup; j += N) {
@@ -60,22 +78,8 @@ HWY_INLINE bool ColorGroup(const TileEntry* entries, const std::uint32_t* ids, i
     // Row r: pixel j + r's (Q r, Q g, Q b, Q), and pixel j + r + 4's in the
     // upper block.
     hn::Vec<decltype(d)> row[4];
-    for (int r = 0; r < 4; ++r) {
-      const ColorPlanes& lo = entry(j + r).color;
-      const float fx = float(lx + j + r);
-      if constexpr (N == 8) {
-        const ColorPlanes& hi = entry(j + r + 4).color;
-        const auto two = [&](const float* a, const float* b) {
-          return hn::Combine(d, hn::LoadU(d4, b), hn::LoadU(d4, a));
-        };
-        const auto vfx = hn::Combine(d, hn::Set(d4, fx + 4.0f), hn::Set(d4, fx));
-        row[r] = hn::Add(hn::Add(two(lo.c, hi.c), hn::Mul(two(lo.gx, hi.gx), vfx)), hn::Mul(two(lo.gy, hi.gy), vfy));
-      } else {
-        const auto vfx = hn::Set(d, fx);
-        row[r] = hn::Add(hn::Add(hn::LoadU(d, lo.c), hn::Mul(hn::LoadU(d, lo.gx), vfx)),
-                         hn::Mul(hn::LoadU(d, lo.gy), vfy));
-      }
-    }
+    for (int r = 0; r < 4; ++r)
+      row[r] = PlaneRow(d, entry(j + r).color, entry(N == 8 ? j + r + 4 : j + r).color, float(lx + j + r), vfy);
     hn::Vec<decltype(d)> rgbq[4];
     TransposeBlocks4(d, row, rgbq);
     const auto inv_q = hn::Div(one, rgbq[3]);
