@@ -145,18 +145,32 @@ glm::vec4 textured_entry_color(const Frame& frame, const TileEntry& e, int dx, i
 void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& rect, int dx0, int dx1, int dy,
                       TexturedBatch& batch) {
   const int n = dx1 - dx0;
-  glm::vec3 b[kTileSize + 1], b_dy[kTileSize];
-  for (int k = 0; k <= n; ++k) b[k] = barycentrics(e, dx0 + k, dy);
-  for (int k = 0; k < n; ++k) b_dy[k] = barycentrics(e, dx0 + k, dy + 1);
   const MaterialFrame& m = frame.materials[e.material];
-  texture_inputs_run(frame, m, e.vertex, b, b_dy, n, batch.inputs + batch.count);
+  const PhongRun run{&e.planes, e.bary, e.vertex, false, dx0, dy, n, 0};
+  // The texture inputs by the run kernel (texture_inputs_run's bits), then
+  // into the batch's per-point records.
+  constexpr std::size_t kLength = kTileSize + shading::kBatchAlign;
+  alignas(64) float arrays[2 * 6 + 8][kLength];
+  TextureRunArrays a;
+  for (int k = 0; k < 12; ++k) a.uv[k / 6][k % 6] = arrays[k];
+  for (int c = 0; c < 4; ++c) a.color[c] = arrays[12 + c], a.tangent[c] = arrays[16 + c];
+  const bool uv1 = reads_uv1(*m.material);
+  const glm::vec2* const uv[2] = {frame.uv0.data(), uv1 ? frame.uv1.data() : nullptr};
+  interpolate_texture_run(run, uv, frame.vertex_color.data(), frame.world_tangent.data(), a);
+  shading::TextureInputs* in = batch.inputs + batch.count;
+  for (int k = 0; k < n; ++k) {
+    for (int set = 0; set < (uv1 ? 2 : 1); ++set) {
+      float* const* t = a.uv[set];
+      in[k].set[set] = {{t[0][k], t[1][k]}, {t[2][k], t[3][k]}, {t[4][k], t[5][k]}};
+    }
+    in[k].vertex_color = {a.color[0][k], a.color[1][k], a.color[2][k], a.color[3][k]};
+    in[k].tangent = {a.tangent[0][k], a.tangent[1][k], a.tangent[2][k], a.tangent[3][k]};
+  }
   // Positions and front-side unit normals by the Phong run kernel and
   // normalize_normals (the scalar interpolate() and glm::normalize() bit for
   // bit), the positions straight into the batch.
-  alignas(64) float nx[kTileSize + shading::kBatchAlign], ny[kTileSize + shading::kBatchAlign],
-      nz[kTileSize + shading::kBatchAlign];
+  alignas(64) float nx[kLength], ny[kLength], nz[kLength];
   const int first = batch.count;
-  const PhongRun run{&e.planes, e.bary, e.vertex, false, dx0, dy, n, 0};
   interpolate_phong_runs(&run, 1, frame.world_position.data(), frame.world_normal.data(), batch.px + first,
                          batch.py + first, batch.pz + first, nx, ny, nz);
   normalize_normals(nx, ny, nz, static_cast<std::size_t>(n));

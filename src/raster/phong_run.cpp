@@ -12,6 +12,9 @@ Runs interpolate_phong_runs_avx512, interpolate_phong_runs_avx2, interpolate_pho
 void normalize_normals_avx512(float*, float*, float*, std::size_t);
 void normalize_normals_avx2(float*, float*, float*, std::size_t);
 void normalize_normals_baseline(float*, float*, float*, std::size_t);
+using TextureRun = void(const PhongRun&, const glm::vec2* const (&)[2], const glm::vec4*, const glm::vec4*,
+                        const TextureRunArrays&);
+TextureRun interpolate_texture_run_avx512, interpolate_texture_run_avx2, interpolate_texture_run_baseline;
 
 namespace {
 
@@ -39,6 +42,13 @@ void interpolate_phong_runs(const PhongRun* runs, std::size_t n, const glm::vec3
 void normalize_normals(float* nx, float* ny, float* nz, std::size_t count) {
   static const NormalizeCopy copy = choose(normalize_normals_avx512, normalize_normals_avx2, normalize_normals_baseline);
   copy(nx, ny, nz, count);
+}
+
+void interpolate_texture_run(const PhongRun& run, const glm::vec2* const (&uv)[2], const glm::vec4* colors,
+                             const glm::vec4* tangents, const TextureRunArrays& out) {
+  static TextureRun* const copy =
+      choose(interpolate_texture_run_avx512, interpolate_texture_run_avx2, interpolate_texture_run_baseline);
+  copy(run, uv, colors, tangents, out);
 }
 
 }  // namespace valgus::raster

@@ -10,13 +10,6 @@ T at(const std::vector<T>& values, const std::uint32_t (&v)[3], const glm::vec3&
   return b.x * values[v[0]] + b.y * values[v[1]] + b.z * values[v[2]];
 }
 
-// Whether any of the material's maps reads TEXCOORD_1 (most read only 0).
-bool reads_uv1(const Material& m) {
-  for (const TextureRef& r : m.textures.slots)
-    if (r.present() && r.texcoord != 0) return true;
-  return false;
-}
-
 // One UV set along a run: pixel k's uv at b[k], its differences to the
 // next centres along x (pixel k + 1's uv, at b[k + 1]) and y (at b_dy[k]).
 void uv_run(const std::vector<glm::vec2>& set, const std::uint32_t (&v)[3], const glm::vec3* b, const glm::vec3* b_dy,
@@ -38,6 +31,12 @@ shading::TextureInputs inputs(const Frame& frame, const MaterialFrame& m, const 
 }
 
 }  // namespace
+
+bool reads_uv1(const Material& m) {
+  for (const TextureRef& r : m.textures.slots)
+    if (r.present() && r.texcoord != 0) return true;
+  return false;
+}
 
 shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFrame& m) {
   return {&m.terms, m.ambient_term, m.material, frame.textures};

@@ -17,6 +17,9 @@ using shading::TexturedPoint;
 // The material's view for shading::textured_point(s).
 shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFrame& m);
 
+// Whether any of the material's maps reads TEXCOORD_1 (most read only 0).
+bool reads_uv1(const Material& m);
+
 // What the maps of a run of n pixels along a tile row are read with
 // (textured_point's inputs): their UVs and the differences to the next pixel
 // centres, COLOR_0 and the tangent. b[0..n]: the barycentrics of the run's

@@ -2,7 +2,8 @@
 // barycentrics(), interpolate() and glm::normalize() per pixel give (those
 // are checked against a ray cast in interpolation_test.cpp): random planes,
 // clipped and unclipped entries, back faces, runs of 1 to 40 pixels and
-// ones that start anywhere in the tile row. The other instruction-set
+// ones that start anywhere in the tile row; and the texture inputs of a
+// run (interpolate_texture_run) likewise. The other instruction-set
 // copies draw the same pictures (AppSimdLevels).
 #include "raster/phong_run.h"
 #include "raster/tile_interpolate.h"
@@ -26,6 +27,9 @@ void random_vertices(std::mt19937& rng, int count, float spread, std::vector<glm
     normals.emplace_back(u(rng), u(rng), 1 + u(rng));
   }
 }
+
+// A tangent's handedness, +1 or -1.
+float trial_sign(int i) { return i % 2 == 0 ? 1.0f : -1.0f; }
 
 TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
   std::mt19937 rng(12);
@@ -74,6 +78,75 @@ TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
   EXPECT_GT(checked, 4000);
   EXPECT_GT(clipped, 50);
   EXPECT_GT(back, 50);
+}
+
+// The texture inputs of a run: each pixel's UVs of the sets read, their
+// differences to the next centres along x and y, COLOR_0 and the tangent,
+// bit for bit what interpolate() at barycentrics() gives (textured_pixel's
+// scalar texture_inputs_run has the same operations); a set not read is
+// not written.
+TEST(PhongRun, TextureRunGivesThePerPixelValues) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1, 1), positive(0.1f, 1);
+  constexpr int kVertices = 20;
+  std::vector<glm::vec2> uv0, uv1;
+  std::vector<glm::vec4> colors, tangents;
+  for (int i = 0; i < kVertices; ++i) {
+    uv0.emplace_back(3 * u(rng), 3 * u(rng)), uv1.emplace_back(u(rng), 5 * u(rng));
+    colors.emplace_back(positive(rng), positive(rng), positive(rng), positive(rng));
+    tangents.emplace_back(u(rng), u(rng), u(rng), trial_sign(i));
+  }
+  int checked = 0, clipped = 0, second = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    TileEntry e{};
+    for (std::uint32_t& v : e.vertex) v = rng() % kVertices;
+    for (int k = 0; k < 3; ++k)
+      e.planes.c[k] = positive(rng), e.planes.gx[k] = 0.004f * u(rng), e.planes.gy[k] = 0.004f * u(rng);
+    ClipBary bary{};
+    if (trial % 4 == 1) {
+      for (glm::vec3& row : bary) row = glm::vec3(positive(rng), positive(rng), positive(rng)) / 3.0f;
+      e.bary = &bary;
+    }
+    const bool with_uv1 = trial % 3 == 0;
+    const int dx = int(rng() % kTileSize), dy = int(rng() % kTileSize);
+    const int count = 1 + int(rng() % std::min(40, kTileSize - dx));
+    const PhongRun run{&e.planes, e.bary, e.vertex, false, dx, dy, count, 0};
+    const std::size_t cap = shading::round_up_to_batch(count);
+    std::vector<float> arrays[20];
+    for (auto& a : arrays) a.assign(cap, -7.0f);
+    TextureRunArrays out;
+    for (int k = 0; k < 12; ++k) out.uv[k / 6][k % 6] = arrays[k].data();
+    for (int c = 0; c < 4; ++c) out.color[c] = arrays[12 + c].data(), out.tangent[c] = arrays[16 + c].data();
+    const glm::vec2* const uv[2] = {uv0.data(), with_uv1 ? uv1.data() : nullptr};
+    interpolate_texture_run(run, uv, colors.data(), tangents.data(), out);
+    const auto same = [&](float got, float want, int j, const char* what) {
+      ASSERT_EQ(std::bit_cast<std::uint32_t>(got), std::bit_cast<std::uint32_t>(want))
+          << "trial " << trial << " pixel " << j << " " << what << ": " << got << " vs " << want;
+    };
+    for (int j = 0; j < count; ++j) {
+      const glm::vec3 b = barycentrics(e, dx + j, dy), b_dx = barycentrics(e, dx + j + 1, dy),
+                      b_dy = barycentrics(e, dx + j, dy + 1);
+      for (int set = 0; set < 2; ++set) {
+        if (set == 1 && !with_uv1) {
+          for (int k = 0; k < 6; ++k) same(out.uv[1][k][j], -7.0f, j, "untouched uv1");
+          continue;
+        }
+        const std::vector<glm::vec2>& t = set == 0 ? uv0 : uv1;
+        const glm::vec2 at = interpolate(t, e.vertex, b);
+        const glm::vec2 d_x = interpolate(t, e.vertex, b_dx) - at, d_y = interpolate(t, e.vertex, b_dy) - at;
+        const float want[6] = {at.x, at.y, d_x.x, d_x.y, d_y.x, d_y.y};
+        for (int k = 0; k < 6; ++k) same(out.uv[set][k][j], want[k], j, "uv");
+      }
+      const glm::vec4 color = interpolate(colors, e.vertex, b), tangent = interpolate(tangents, e.vertex, b);
+      for (int c = 0; c < 4; ++c) same(out.color[c][j], color[c], j, "colour"), same(out.tangent[c][j], tangent[c], j, "tangent");
+      ++checked;
+    }
+    clipped += e.bary != nullptr;
+    second += with_uv1;
+  }
+  EXPECT_GT(checked, 3000);
+  EXPECT_GT(clipped, 50);
+  EXPECT_GT(second, 50);
 }
 
 // Several runs in one call, packed one after another as the resolve packs
