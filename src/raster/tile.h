@@ -128,11 +128,11 @@ struct PhongPoints : shading::PointArrays<kTileSize * kTileSize>, ShadowInputs<k
 
 struct TileBuffers {
   static constexpr std::uint32_t kEmpty = SampleBuffers::kEmpty;
-  // Both planes padded by 16 values (kPlanePad): the resolve compares a
-  // row's ids 16 at a time past its end, and the depth test may rewrite a
-  // whole vector of a row starting in the last one (rasterize_kernel.h,
-  // DepthTestRow).
-  static constexpr int kPlanePad = 16;
+  // Both planes padded by 16 values (kPlanePad, the samples' planes' too):
+  // the resolve compares a row's ids 16 at a time past its end, and the
+  // depth test may rewrite a whole vector of a row starting in the last one
+  // (rasterize_kernel.h, DepthTestRow).
+  static constexpr int kPlanePad = static_cast<int>(SampleBuffers::kPlanePad);
   float depth[kTileSize * kTileSize + kPlanePad]{};
   std::uint32_t id[kTileSize * kTileSize + kPlanePad]{};  // index into entries, per pixel
   // Grown without zeroing (memory/default_init_allocator.h): whoever adds
