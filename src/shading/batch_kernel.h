@@ -112,6 +112,16 @@ void IlluminateGltfPbr(const SurfaceTerms& s, const PreparedLight* lights, std::
       // Lanes the light does not reach add nothing (not 0 times a BRDF that
       // may be NaN there: l is undefined at the light itself).
       const auto contributes = hn::Gt(weight, zero);
+      // A vector the light reaches nowhere skips the BRDF (three square
+      // roots and three divisions): the same sums as adding its zeros
+      // (sphere-grid: 3-7 % off the frame, a light's cone or the spheres'
+      // far sides covering whole vectors).
+      if (hn::AllFalse(d, contributes)) {
+        I.r = hn::MulAdd(hn::Set(d, light.L.x), zero, I.r);
+        I.g = hn::MulAdd(hn::Set(d, light.L.y), zero, I.g);
+        I.b = hn::MulAdd(hn::Set(d, light.L.z), zero, I.b);
+        continue;
+      }
       const Rgb<V> f = GltfPbr(t, nx, ny, nz, lx, ly, lz, vx, vy, vz, n_dot_l, n_dot_v);
       const V w = hn::Mul(weight, n_dot_l);
       I.r = hn::MulAdd(hn::Set(d, light.L.x), hn::IfThenElseZero(contributes, hn::Mul(w, f.r)), I.r);

@@ -365,6 +365,51 @@ TEST(GltfPbrBatch, PerPointMaterialMatchesDoubleAndScalar) {
   }
 }
 
+// Whole vectors that a spot light reaches nowhere (the kernel skips the
+// BRDF there) come out bit for bit as without the light, and the vectors it
+// does reach get its light.
+TEST(GltfPbrBatch, LightReachingNoPointOfAVectorAddsExactlyNothing) {
+  Light sun;
+  sun.direction = {0.2f, -0.1f, -1};
+  sun.color = {1, 0.9f, 0.8f};
+  Light spot;
+  spot.type = LightType::spot;
+  spot.falloff = LightFalloff::gltf;
+  spot.position = {0, 0, 2};
+  spot.direction = {0, 0, -1};
+  spot.color = {5, 5, 5};
+  spot.cutoff_deg = 20;
+  spot.inner_cone_deg = 10;
+  const auto both = prepare(std::vector<Light>{sun, spot}), sun_only = prepare(std::vector<Light>{sun});
+  // 64 points on the plane z = 0 facing up: 16 under the spot (x within
+  // 0.1 of its axis: cos > cos 20 degrees), 32 far outside its cone, 16 under it.
+  constexpr std::size_t kCount = 64;
+  alignas(64) float px[kCount], py[kCount], pz[kCount]{}, nx[kCount]{}, ny[kCount]{}, nz[kCount];
+  for (std::size_t i = 0; i < kCount; ++i) {
+    const bool under = i < 16 || i >= 48;
+    px[i] = under ? 0.1f * float(i % 16) / 16 - 0.05f : 3 + float(i) / 64;
+    py[i] = 0.01f * float(i % 7);
+    nz[i] = 1;
+  }
+  const PbrMaterial m{{0.8, 0.5, 0.3}, 0.2, 0.4, {0.01, 0.02, 0.03}};
+  for (const Copy& copy : copies()) {
+    alignas(64) float r[2][kCount], g[2][kCount], b[2][kCount];
+    copy.run(ReflectionModel::gltf_pbr, terms_of(m), both, kEye, {px, py, pz, nx, ny, nz, r[0], g[0], b[0], kCount});
+    copy.run(ReflectionModel::gltf_pbr, terms_of(m), sun_only, kEye,
+             {px, py, pz, nx, ny, nz, r[1], g[1], b[1], kCount});
+    for (std::size_t i = 0; i < kCount; ++i) {
+      const bool under = i < 16 || i >= 48;
+      if (under) {
+        EXPECT_GT(r[0][i], r[1][i] + 0.1f) << copy.name << " point " << i;
+        continue;
+      }
+      EXPECT_EQ(r[0][i], r[1][i]) << copy.name << " point " << i;
+      EXPECT_EQ(g[0][i], g[1][i]) << copy.name << " point " << i;
+      EXPECT_EQ(b[0][i], b[1][i]) << copy.name << " point " << i;
+    }
+  }
+}
+
 // One point lit by one directional light, values worked out by hand.
 glm::vec3 light_one_point(const Copy& copy, const PbrMaterial& m, const glm::vec3& n, const glm::vec3& to_light,
                           const glm::vec3& eye) {
