@@ -238,8 +238,17 @@ HWY_INLINE void FilterLevel(const LanesMap* maps, int map_count, VI level, M in,
     const VU w00 = hn::Load(du, words[m][0]), w10 = hn::Load(du, words[m][1]);
     const VU w01 = hn::Load(du, words[m][2]), w11 = hn::Load(du, words[m][3]);
     const float* rgb = texture.encoding == TextureEncoding::srgb ? tables.srgb : nullptr;
+    // A channel whose codes are 0 in every tap of the vector filters to 0
+    // (both tables give +0 for code 0, and the blends of +0 are +0): no
+    // decoding. Black regions of emissive maps are the common case (the
+    // helmet: 2-4 % off the frame).
+    const VU any = hn::Or(hn::Or(w00, w10), hn::Or(w01, w11));
     for (int c = 0; c < 4; ++c) {
       if (!(maps[m].channels & (1u << c))) continue;
+      if (hn::AllTrue(du, hn::Eq(hn::And(any, hn::Set(du, 0xffu << (8 * c))), hn::Zero(du)))) {
+        hn::Store(hn::IfThenZeroElse(in, hn::Load(d, res[m][c])), d, res[m][c]);
+        continue;
+      }
       const float* table = c == 3 ? nullptr : rgb;  // alpha is linear
       const V top = Mix(Decode(w00, words[m][0], c, table), Decode(w10, words[m][1], c, table), alpha);
       const V bottom = Mix(Decode(w01, words[m][2], c, table), Decode(w11, words[m][3], c, table), alpha);

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -130,6 +131,54 @@ double srgb_decode(int code) {
 // One channel, 2 x 2 texels, read at the texture's centre with linear
 // magnification: the four texels' decoded values weighted 1/4 each (OpenGL
 // 4.6 equation 8.9 with alpha = beta = 1/2); sRGB decoded before the mean.
+// A texture black (codes 0, alpha random) on its left half, random on its
+// right: vectors of points whose every tap reads code 0 in a channel (the
+// lanes sampler skips decoding those) give that channel exactly 0, and every
+// point the scalar sampler's bits, also vectors that mix black and not.
+TEST(TextureSampleLanes, ChannelsOfCodeZeroFilterToZero) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> black_u(0.05f, 0.4f), any(0.0f, 1.0f);
+  const Sampler s = sampler(MagFilter::linear, MinFilter::linear_mipmap_linear, TextureWrap::clamp_to_edge,
+                            TextureWrap::repeat);
+  constexpr int kSize = 64;
+  Texture maps_[2];
+  for (int m = 0; m < 2; ++m) {
+    DecodedImage image;
+    image.width = image.height = kSize, image.channels = 4;
+    image.samples.resize(std::size_t(kSize) * kSize * 4);
+    for (int j = 0; j < kSize; ++j)
+      for (int i = 0; i < kSize; ++i)
+        for (int c = 0; c < 4; ++c)
+          image.samples[(std::size_t(j) * kSize + i) * 4 + c] =
+              i < kSize / 2 && c < 3 ? 0 : static_cast<std::uint8_t>(rng() & 0xff);
+    maps_[m] = make_texture(image, m == 0 ? TextureEncoding::srgb : TextureEncoding::linear, s, "half black");
+  }
+  const Texture* maps[2] = {&maps_[0], &maps_[1]};
+  // 16 points in the black half (magnified and minified up to level 2, whose
+  // taps stay inside it), then 21 anywhere.
+  const int count = 37;
+  std::vector<float> in[6];
+  for (int i = 0; i < count; ++i) {
+    const bool black = i < 16;
+    in[0].push_back(black ? black_u(rng) : any(rng)), in[1].push_back(any(rng));
+    const float d = (black ? std::exp2(any(rng) * 3 - 1) : std::exp2(any(rng) * 6 - 1)) / kSize;
+    in[2].push_back(d), in[3].push_back(0), in[4].push_back(0), in[5].push_back(d);
+  }
+  for (auto& a : in) a.resize(round_up_lanes(count), 0.0f);
+  const Result r = run_lanes(maps, 2, {}, in, count);
+  for (int i = 0; i < count; ++i) {
+    const TexelFootprint f =
+        transformed_footprint(*maps[0], {}, {in[0][i], in[1][i]}, {in[2][i], in[3][i]}, {in[4][i], in[5][i]});
+    for (int m = 0; m < 2; ++m) {
+      const glm::vec4 want = sample_footprint(*maps[m], f);
+      for (int c = 0; c < 4; ++c) {
+        ASSERT_EQ(r.channel[m][c][i], want[c]) << "point " << i << " map " << m << " channel " << c;
+        if (i < 16 && c < 3) EXPECT_EQ(std::bit_cast<std::uint32_t>(r.channel[m][c][i]), 0u) << "point " << i;
+      }
+    }
+  }
+}
+
 TEST(TextureSampleLanes, BilinearMeanOfDecodedSrgbTexels) {
   Texture t;
   t.width = t.height = 2, t.channels = 4, t.encoding = TextureEncoding::srgb, t.storage = TexelStorage::rgba8;
