@@ -147,8 +147,8 @@ void add_textured_run(const Frame& frame, const TileEntry& e, const TileRect& re
   const int n = dx1 - dx0;
   const MaterialFrame& m = frame.materials[e.material];
   const PhongRun run{&e.planes, e.bary, e.vertex, false, dx0, dy, n, 0};
-  // The texture inputs by the run kernel (texture_inputs_run's bits), then
-  // into the batch's per-point records.
+  // The texture inputs by the run kernel (the per-pixel textured_point's
+  // bits), then into the batch's per-point records.
   constexpr std::size_t kLength = kTileSize + shading::kBatchAlign;
   alignas(64) float arrays[2 * 6 + 8][kLength];
   TextureRunArrays a;

@@ -43,14 +43,14 @@ struct PhongRun {
 void interpolate_phong_runs(const PhongRun* runs, std::size_t n, const glm::vec3* positions, const glm::vec3* normals,
                             float* px, float* py, float* pz, float* nx, float* ny, float* nz);
 
-// The texture inputs of one run (texture_inputs_run in textured_pixel.h,
-// the same bits), as arrays: pixel j < run.count's UVs of each set that
-// `uv` holds (nullptr: the set is not read, its arrays not written) at its
-// centre, and their differences to the next centres along x and y; COLOR_0
-// and the tangent at its centre. Each array gets round_up_to_batch(count)
-// values. SIMD-wide, with three barycentrics a pixel (the scalar code
-// reuses the next pixel's): the scalar loop, two divisions and some 80
-// operations a pixel, cost 4 % more of the helmet's frame.
+// The texture inputs of one run (those of textured_point in
+// textured_pixel.h, the same bits), as arrays: pixel j < run.count's UVs of
+// each set that `uv` holds (nullptr: the set is not read, its arrays not
+// written) at its centre, and their differences to the next centres along x
+// and y; COLOR_0 and the tangent at its centre. Each array gets
+// round_up_to_batch(count) values. SIMD-wide, three barycentrics a pixel:
+// the scalar loop it replaced, two divisions and some 80 operations a
+// pixel, cost 4 % more of the helmet's frame.
 struct TextureRunArrays {
   float* uv[2][6];  // per set: u, v, du/dx, dv/dx, du/dy, dv/dy
   float* color[4];

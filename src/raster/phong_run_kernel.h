@@ -67,9 +67,9 @@ HWY_INLINE void InterpolateRun(const PhongRun& run, const glm::vec3* positions, 
   }
 }
 
-// texture_inputs_run's values of one run, 8 pixels at a time: the centre's
+// The texture inputs of one run, 8 pixels at a time: the centre's
 // barycentrics and those of the next centres along x and y, computed per
-// lane (the scalar code reuses pixel k + 1's, the same bits).
+// lane.
 template <bool kClipped>
 HWY_INLINE void TextureRun(const PhongRun& run, const glm::vec2* const (&uv)[2], const glm::vec4* colors,
                            const glm::vec4* tangents, const TextureRunArrays& out) {

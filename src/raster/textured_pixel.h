@@ -20,14 +20,6 @@ shading::TexturedMaterial textured_material(const Frame& frame, const MaterialFr
 // Whether any of the material's maps reads TEXCOORD_1 (most read only 0).
 bool reads_uv1(const Material& m);
 
-// What the maps of a run of n pixels along a tile row are read with
-// (textured_point's inputs): their UVs and the differences to the next pixel
-// centres, COLOR_0 and the tangent. b[0..n]: the barycentrics of the run's
-// centres and of the centre after it; b_dy[0..n): those one row down. Pixel
-// k's values at the next centre along x are pixel k + 1's own, computed once.
-void texture_inputs_run(const Frame& frame, const MaterialFrame& material, const std::uint32_t (&vertex)[3],
-                        const glm::vec3* b, const glm::vec3* b_dy, int n, shading::TextureInputs* out);
-
 // b: barycentrics of the pixel centre in the original triangle; b_dx, b_dy:
 // those of the next pixel centres along +x and +y (the same planes, one
 // pixel on), whose differences give d(uv)/dx and d(uv)/dy. n: the

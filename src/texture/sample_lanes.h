@@ -2,8 +2,8 @@
 // Texture maps sampled for many points at once (docs/design.md, "Texture
 // sampling in lanes"): what sample_footprint(texel_footprint(...)) gives one
 // point, for 8 points per vector (AVX2 and AVX-512 alike), with the texel
-// words fetched by vector gathers so that the cache misses of many points
-// overlap. The same operations in the same order as the scalar path
+// words of every map fetched before any is decoded (gathers, or on AVX2
+// scalar loads), so that the cache misses of many points overlap. The same operations in the same order as the scalar path
 // (sample_texture.cpp, texture_lod.cpp, texture_transform.cpp), nothing
 // fused (-ffp-contract=off), and lambda = log2(rho) by the same std::log2:
 // the same bits as the scalar sampler, which stays the reference (the ray

@@ -83,7 +83,7 @@ TEST(PhongRun, SameBitsAsThePerPixelFunctions) {
 // The texture inputs of a run: each pixel's UVs of the sets read, their
 // differences to the next centres along x and y, COLOR_0 and the tangent,
 // bit for bit what interpolate() at barycentrics() gives (textured_pixel's
-// scalar texture_inputs_run has the same operations); a set not read is
+// per-pixel textured_point has the same operations); a set not read is
 // not written.
 TEST(PhongRun, TextureRunGivesThePerPixelValues) {
   std::mt19937 rng(17);
